@@ -1,0 +1,32 @@
+# hilkit: a fixed-step, allocation-free C simulation kernel for embedded targets.
+cmake_minimum_required(VERSION 3.20)
+project(hilkit VERSION 0.1.0 LANGUAGES C CXX)
+
+set(HK_SCALAR "double" CACHE STRING "scalar build: double, float or fixed")
+set_property(CACHE HK_SCALAR PROPERTY STRINGS double float fixed)
+set(HK_FIX_FRAC 16 CACHE STRING "fraction bits of the fixed-point scalar (8..28)")
+option(HK_SANITIZE "build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(HK_BUILD_TESTS "build the CMocka tests" ON)
+option(HK_BUILD_TOOLS "build the desktop tools (hilkit, bench)" ON)
+
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "" FORCE)
+endif()
+
+include(cmake/hk_options.cmake)
+
+enable_testing()
+
+add_subdirectory(kernel)
+add_subdirectory(models)
+if(HK_BUILD_TOOLS)
+  add_subdirectory(tools)
+endif()
+if(HK_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,47 @@
+/* hk_config.h - compile-time capacities of the kernel's static storage.
+ *
+ * Every array of a system and of its integrator is sized from these macros, so the memory a
+ * system needs is known when it is compiled. Override them with -D on the compiler command
+ * line (the same values for every translation unit), e.g. smaller ones for a microcontroller.
+ */
+#ifndef HK_CONFIG_H
+#define HK_CONFIG_H
+
+#ifndef HK_MAX_STATES
+/** Continuous states of one system (integrator workspace scales with it; Radau IIA with 4n^2). */
+#define HK_MAX_STATES 32
+#endif
+#ifndef HK_MAX_MODELS
+/** Model instances of one system. */
+#define HK_MAX_MODELS 16
+#endif
+#ifndef HK_MAX_DSTATES
+/** Integer discrete states of one system. */
+#define HK_MAX_DSTATES 16
+#endif
+#ifndef HK_MAX_SIGNALS
+/** Model outputs plus external inputs plus constants of one system. */
+#define HK_MAX_SIGNALS 96
+#endif
+#ifndef HK_MAX_INPUTS
+/** Model inputs of one system (all models together). */
+#define HK_MAX_INPUTS 96
+#endif
+#ifndef HK_MAX_PARAMS
+/** Parameters of one system (all models together). */
+#define HK_MAX_PARAMS 128
+#endif
+#ifndef HK_MAX_EXT
+/** External inputs, and separately external outputs, of one system. */
+#define HK_MAX_EXT 32
+#endif
+#ifndef HK_MAX_INST_BYTES
+/** Largest instance of any model (the staging buffer of a parameter change). */
+#define HK_MAX_INST_BYTES 512
+#endif
+#ifndef HK_MAX_NAME
+/** Longest dotted name, e.g. "motor.i_a", including the terminator. */
+#define HK_MAX_NAME 48
+#endif
+
+#endif

@@ -1,0 +1,451 @@
+/* hk_integrator.c - fixed-step integrators. Tableaux from integrators-ch14.md §2 (corrected). */
+#include "hk_integrator.h"
+
+#include <string.h>
+
+#include "hk_linalg.h"
+
+static const char *const method_names[HK_METHOD_COUNT] = {
+    "euler",          "heun",      "midpoint",          "rk4",    "dopri5",      "implicit_euler",
+    "trapezoid",      "implicit_midpoint", "radau3", "rosenbrock2", "verlet"};
+static const int method_orders[HK_METHOD_COUNT] = {1, 2, 2, 4, 5, 1, 2, 2, 3, 2, 2};
+
+const char *hk_method_name(hk_method m) {
+  return (unsigned)m < HK_METHOD_COUNT ? method_names[m] : "?";
+}
+
+int hk_method_find(const char *name) {
+  for (int i = 0; i < HK_METHOD_COUNT; i++)
+    if (strcmp(method_names[i], name) == 0) return i;
+  return -1;
+}
+
+int hk_method_order(hk_method m) { return (unsigned)m < HK_METHOD_COUNT ? method_orders[m] : 0; }
+
+/* ---- tableaux ---- */
+
+/* Dormand-Prince 5(4), §14.7.1 with a76 = 11/84 and b^7 = 1/40 restored (errata 2, 3) */
+static const double dp_a[7][6] = {
+    {0},
+    {1.0 / 5},
+    {3.0 / 40, 9.0 / 40},
+    {44.0 / 45, -56.0 / 15, 32.0 / 9},
+    {19372.0 / 6561, -25360.0 / 2187, 64448.0 / 6561, -212.0 / 729},
+    {9017.0 / 3168, -355.0 / 33, 46732.0 / 5247, 49.0 / 176, -5103.0 / 18656},
+    {35.0 / 384, 0, 500.0 / 1113, 125.0 / 192, -2187.0 / 6784, 11.0 / 84}};
+static const double dp_b[7] = {35.0 / 384, 0, 500.0 / 1113, 125.0 / 192, -2187.0 / 6784, 11.0 / 84, 0};
+static const double dp_bh[7] = {5179.0 / 57600,    0,     7571.0 / 16695, 393.0 / 640,
+                                -92097.0 / 339200, 187.0 / 2100, 1.0 / 40};
+
+/* Radau IIA order 3, §14.5.8 */
+static const double radau_a[2][2] = {{5.0 / 12, -1.0 / 12}, {3.0 / 4, 1.0 / 4}};
+
+/* Wolfbrandt, §14.10: gamma = 1/(2 + sqrt 2) = 1 - 1/sqrt 2 */
+#define ROS_GAMMA 0.29289321881345247560
+
+typedef struct erk_tab {
+  int s;
+  double a[7][6], b[7];
+} erk_tab;
+
+static const erk_tab tab_euler = {1, {{0}}, {1}};
+static const erk_tab tab_heun = {2, {{0}, {1}}, {0.5, 0.5}};
+static const erk_tab tab_midpoint = {2, {{0}, {0.5}}, {0, 1}};
+static const erk_tab tab_rk4 = {4, {{0}, {0.5}, {0, 0.5}, {0, 0, 1}}, {1.0 / 6, 1.0 / 3, 1.0 / 3, 1.0 / 6}};
+
+static hk_real newton_tol(void) {
+#if HK_SCALAR == HK_SCALAR_DOUBLE
+  return HK_R(1e-13);
+#elif HK_SCALAR == HK_SCALAR_FLOAT
+  return HK_R(1e-6);
+#else
+  return (hk_real){2}; /* 2 LSB */
+#endif
+}
+
+/* a coefficient that must fit the build's step-scaled range */
+static hk_status coef(hk_coef *out, double v, hk_msg *msg) {
+  if (!(v < HK_COEF_LIMIT && v > -HK_COEF_LIMIT)) {
+    hk_msgf(msg, "step h: h times a method coefficient is %g, outside the %s build's limit %g", v,
+            HK_SCALAR_NAME, HK_COEF_LIMIT);
+    return HK_EINVAL;
+  }
+  *out = hk_coef_of(v);
+  return HK_OK;
+}
+
+hk_status hk_int_init(hk_integrator *it, hk_method m, double h, int n, const hk_int_opts *opts,
+                      hk_msg *msg) {
+  memset(it, 0, sizeof *it);
+  if ((unsigned)m >= HK_METHOD_COUNT) {
+    hk_msgf(msg, "method %d: unknown (0..%d)", (int)m, HK_METHOD_COUNT - 1);
+    return HK_EMETHOD;
+  }
+  if (!(h > 0) || h - h != 0) {
+    hk_msgf(msg, "step h = %g: must be positive and finite", h);
+    return HK_EINVAL;
+  }
+  if (n < 1 || n > HK_MAX_STATES) {
+    hk_msgf(msg, "states n = %d: must be in [1, %d] (HK_MAX_STATES)", n, HK_MAX_STATES);
+    return HK_ENOSPACE;
+  }
+  it->method = m;
+  it->n = n;
+  it->h = h;
+  it->newton_max = opts && opts->newton_max > 0 ? opts->newton_max : 6;
+  it->jac_reuse = opts && opts->jac_reuse > 0 ? opts->jac_reuse : 1;
+  it->newton_tol = newton_tol();
+  const erk_tab *t = NULL;
+  hk_status st = HK_OK;
+  switch (m) {
+  case HK_EULER: t = &tab_euler; break;
+  case HK_HEUN: t = &tab_heun; break;
+  case HK_MIDPOINT: t = &tab_midpoint; break;
+  case HK_RK4: t = &tab_rk4; break;
+  case HK_DOPRI5:
+    for (int i = 0; i < 7 && st == HK_OK; i++) {
+      for (int j = 0; j < i && st == HK_OK; j++) st = coef(&it->ha[i][j], h * dp_a[i][j], msg);
+      if (st == HK_OK) st = coef(&it->hb[i], h * dp_b[i], msg);
+      if (st == HK_OK) st = coef(&it->he[i], h * (dp_b[i] - dp_bh[i]), msg);
+    }
+    break;
+  case HK_IMPLICIT_EULER: st = coef(&it->hg, h, msg); break;
+  case HK_TRAPEZOID:
+  case HK_IMPLICIT_MIDPOINT: st = coef(&it->hg, h / 2, msg); break;
+  case HK_RADAU3:
+    for (int i = 0; i < 2 && st == HK_OK; i++)
+      for (int j = 0; j < 2 && st == HK_OK; j++) st = coef(&it->ha[i][j], h * radau_a[i][j], msg);
+    break;
+  case HK_ROSENBROCK2:
+    st = coef(&it->hg, h * ROS_GAMMA, msg);
+    if (st == HK_OK) st = coef(&it->ha[1][0], h * 2.0 / 3.0, msg);
+    if (st == HK_OK) st = coef(&it->ha[2][0], -h * 4.0 * ROS_GAMMA / 3.0, msg);
+    if (st == HK_OK) st = coef(&it->hb[0], h / 4, msg);
+    if (st == HK_OK) st = coef(&it->hb[1], h * 3.0 / 4, msg);
+    break;
+  case HK_VERLET:
+    st = coef(&it->hg, h / 2, msg);
+    if (st == HK_OK) st = coef(&it->hb[0], h, msg);
+    break;
+  default: break;
+  }
+  if (t != NULL)
+    for (int i = 0; i < t->s && st == HK_OK; i++) {
+      for (int j = 0; j < i && st == HK_OK; j++) st = coef(&it->ha[i][j], h * t->a[i][j], msg);
+      if (st == HK_OK) st = coef(&it->hb[i], h * t->b[i], msg);
+    }
+  return st;
+}
+
+hk_status hk_int_check(const hk_integrator *it, const hk_ode *ode, hk_msg *msg) {
+  if (ode->n != it->n || ode->f == NULL) {
+    hk_msgf(msg, "integrator set up for %d states, problem has %d (or no f)", it->n, ode->n);
+    return HK_EINVAL;
+  }
+  if (it->method == HK_VERLET) {
+    int npos = 0, nvel = 0;
+    for (int q = 0; q < ode->n && ode->kind; q++) {
+      npos += ode->kind[q] == HK_ODE_POS;
+      nvel += ode->kind[q] == HK_ODE_VEL;
+    }
+    if (ode->kind == NULL || npos + nvel != ode->n || npos == 0 || nvel == 0) {
+      hk_msgf(msg, "method verlet: every state must be a position or a velocity (%d of %d are)",
+              npos + nvel, ode->n);
+      return HK_EMETHOD;
+    }
+  }
+  return HK_OK;
+}
+
+void hk_int_invalidate(hk_integrator *it) {
+  it->jac_valid = false;
+  it->fsal_valid = false;
+}
+
+/* ---- helpers ---- */
+
+static bool coef_nz(hk_coef c) {
+#if HK_ACC_IS_REAL
+  return c != 0;
+#else
+  return c.v != 0;
+#endif
+}
+
+/* X += sum_j hb[j] k[j], x = view of X */
+static void finish(const hk_integrator *it, int s, int n, hk_acc *X, hk_real *x) {
+  (void)X;
+  for (int q = 0; q < n; q++) {
+#if HK_ACC_IS_REAL
+    hk_acc a = x[q];
+#else
+    hk_acc a = X[q];
+#endif
+    for (int j = 0; j < s; j++)
+      if (coef_nz(it->hb[j])) a = hk_acc_madd(a, it->hb[j], it->k[j][q]);
+#if HK_ACC_IS_REAL
+    x[q] = a;
+#else
+    X[q] = a;
+    x[q] = hk_acc_real(a);
+#endif
+  }
+}
+
+/* X += d (an increment in hk_real) */
+static void add_inc(int n, hk_acc *X, hk_real *x, const hk_real *d) {
+  for (int q = 0; q < n; q++) {
+#if HK_ACC_IS_REAL
+    (void)X;
+    x[q] = x[q] + d[q];
+#else
+    X[q] = hk_acc_add(X[q], hk_acc_of(d[q]));
+    x[q] = hk_acc_real(X[q]);
+#endif
+  }
+}
+
+/* generic explicit RK on the step-scaled tableau */
+static void erk(hk_integrator *it, const hk_ode *ode, int s, bool reuse_k1, const hk_real *x) {
+  int n = it->n;
+  if (!reuse_k1) ode->f(ode->ctx, x, it->k[0]);
+  for (int i = 1; i < s; i++) {
+    for (int q = 0; q < n; q++) {
+      hk_real y = x[q];
+      for (int j = 0; j < i; j++)
+        if (coef_nz(it->ha[i][j])) y = hk_coef_madd(y, it->ha[i][j], it->k[j][q]);
+      it->tmp[q] = y;
+    }
+    ode->f(ode->ctx, it->tmp, it->k[i]);
+  }
+}
+
+static hk_real fd_delta(hk_real xj) {
+#if HK_SCALAR == HK_SCALAR_DOUBLE
+  return HK_R(1.4901161193847656e-08) * (HK_R(1) + hk_abs(xj));
+#elif HK_SCALAR == HK_SCALAR_FLOAT
+  return HK_R(3.4526698e-4) * (HK_R(1) + hk_abs(xj));
+#else
+  return hk_mul(HK_R(1.0 / 256.0), hk_add(HK_R(1), hk_abs(xj)));
+#endif
+}
+
+/* J = df/dx at x; f0 = f(x) already computed */
+static void jacobian(hk_integrator *it, const hk_ode *ode, const hk_real *x, const hk_real *f0) {
+  int n = it->n;
+  it->jac_evals++;
+  if (ode->jac != NULL) {
+    ode->jac(ode->ctx, x, it->jac);
+    return;
+  }
+  hk_real *xp = it->tmp2, *fp = it->k[6];
+  for (int q = 0; q < n; q++) xp[q] = x[q];
+  for (int j = 0; j < n; j++) {
+    hk_real d = fd_delta(x[j]);
+    xp[j] = hk_add(x[j], d);
+    d = hk_sub(xp[j], x[j]); /* the step actually taken */
+    ode->f(ode->ctx, xp, fp);
+    for (int i = 0; i < n; i++) it->jac[i * n + j] = hk_div(hk_sub(fp[i], f0[i]), d);
+    xp[j] = x[j];
+  }
+}
+
+/* lu = I - c*J (n x n); returns 0 or a singular flag */
+static unsigned factor_simple(hk_integrator *it, hk_coef c) {
+  int n = it->n;
+  for (int i = 0; i < n; i++)
+    for (int j = 0; j < n; j++) {
+      hk_real v = hk_neg(hk_coef_mul(c, it->jac[i * n + j]));
+      it->lu[i * n + j] = i == j ? hk_add(HK_R(1), v) : v;
+    }
+  it->lu_count++;
+  return hk_lu_factor(it->lu, n, it->piv) ? HK_STEP_SINGULAR : 0u;
+}
+
+/* lu = I - (hA (x) J) (2n x 2n), block (i, j) = delta_ij I - h a_ij J */
+static unsigned factor_radau(hk_integrator *it) {
+  int n = it->n, m = 2 * n;
+  for (int bi = 0; bi < 2; bi++)
+    for (int bj = 0; bj < 2; bj++)
+      for (int i = 0; i < n; i++)
+        for (int j = 0; j < n; j++) {
+          hk_real v = hk_neg(hk_coef_mul(it->ha[bi][bj], it->jac[i * n + j]));
+          if (bi == bj && i == j) v = hk_add(HK_R(1), v);
+          it->lu[(bi * n + i) * m + bj * n + j] = v;
+        }
+  it->lu_count++;
+  return hk_lu_factor(it->lu, m, it->piv) ? HK_STEP_SINGULAR : 0u;
+}
+
+/* make sure a usable Jacobian and LU exist for this step; f0 = f(x) */
+static unsigned prepare(hk_integrator *it, const hk_ode *ode, const hk_real *x, const hk_real *f0) {
+  if (it->jac_valid && it->jac_age < it->jac_reuse) {
+    it->jac_age++;
+    return 0;
+  }
+  jacobian(it, ode, x, f0);
+  unsigned fl = it->method == HK_RADAU3 ? factor_radau(it) : factor_simple(it, it->hg);
+  it->jac_valid = fl == 0;
+  it->jac_age = 1;
+  return fl;
+}
+
+static hk_real maxabs(const hk_real *v, int n) {
+  hk_real m = HK_R(0);
+  for (int q = 0; q < n; q++) m = hk_max(m, hk_abs(v[q]));
+  return m;
+}
+
+/* simplified Newton for z = c * (f(x + z) + f0w * f0), with M = I - cJ factored.
+ * midpoint: c = h/2, f0w = 0; implicit Euler: c = h, f0w = 0; trapezoid: c = h/2, f0w = 1 */
+static unsigned newton1(hk_integrator *it, const hk_ode *ode, const hk_real *x, const hk_real *f0,
+                        bool with_f0, hk_real *z) {
+  int n = it->n;
+  hk_real *y = it->tmp, *fy = it->k[1], *r = it->r;
+  for (int q = 0; q < n; q++) z[q] = HK_R(0);
+  for (int iter = 1; iter <= it->newton_max; iter++) {
+    for (int q = 0; q < n; q++) y[q] = hk_add(x[q], z[q]);
+    if (iter == 1)
+      for (int q = 0; q < n; q++) fy[q] = f0[q]; /* z = 0: f(x) is known */
+    else
+      ode->f(ode->ctx, y, fy);
+    for (int q = 0; q < n; q++) {
+      hk_real g = with_f0 ? hk_add(fy[q], f0[q]) : fy[q];
+      r[q] = hk_sub(hk_coef_mul(it->hg, g), z[q]);
+    }
+    hk_lu_solve(it->lu, n, it->piv, r);
+    for (int q = 0; q < n; q++) z[q] = hk_add(z[q], r[q]);
+    it->last_iters = iter;
+    if (hk_le(maxabs(r, n), it->newton_tol)) return 0;
+  }
+  return HK_STEP_NEWTON_FAIL;
+}
+
+static unsigned newton_radau(hk_integrator *it, const hk_ode *ode, const hk_real *x, const hk_real *f0) {
+  int n = it->n, m = 2 * n;
+  hk_real *z = it->z, *r = it->r, *y = it->tmp, *f1 = it->k[1], *f2 = it->k[2];
+  for (int q = 0; q < m; q++) z[q] = HK_R(0);
+  for (int iter = 1; iter <= it->newton_max; iter++) {
+    if (iter == 1) {
+      for (int q = 0; q < n; q++) f1[q] = f0[q], f2[q] = f0[q];
+    } else {
+      for (int q = 0; q < n; q++) y[q] = hk_add(x[q], z[q]);
+      ode->f(ode->ctx, y, f1);
+      for (int q = 0; q < n; q++) y[q] = hk_add(x[q], z[n + q]);
+      ode->f(ode->ctx, y, f2);
+    }
+    for (int i = 0; i < 2; i++)
+      for (int q = 0; q < n; q++) {
+        hk_real g = hk_coef_madd(hk_coef_mul(it->ha[i][0], f1[q]), it->ha[i][1], f2[q]);
+        r[i * n + q] = hk_sub(g, z[i * n + q]);
+      }
+    hk_lu_solve(it->lu, m, it->piv, r);
+    for (int q = 0; q < m; q++) z[q] = hk_add(z[q], r[q]);
+    it->last_iters = iter;
+    if (hk_le(maxabs(r, m), it->newton_tol)) return 0;
+  }
+  return HK_STEP_NEWTON_FAIL;
+}
+
+static unsigned step_rosenbrock(hk_integrator *it, const hk_ode *ode, hk_acc *X, hk_real *x) {
+  int n = it->n;
+  hk_real *k1 = it->k[0], *k2 = it->k[1], *y = it->tmp, *jk = it->tmp2;
+  ode->f(ode->ctx, x, k1);
+  unsigned fl = prepare(it, ode, x, k1);
+  if (fl) return fl;
+  hk_lu_solve(it->lu, n, it->piv, k1);
+  for (int q = 0; q < n; q++) y[q] = hk_coef_madd(x[q], it->ha[1][0], k1[q]);
+  ode->f(ode->ctx, y, k2);
+  hk_matvec(it->jac, n, k1, jk);
+  for (int q = 0; q < n; q++) k2[q] = hk_coef_madd(k2[q], it->ha[2][0], jk[q]);
+  hk_lu_solve(it->lu, n, it->piv, k2);
+  finish(it, 2, n, X, x);
+  return 0;
+}
+
+static unsigned step_verlet(hk_integrator *it, const hk_ode *ode, hk_acc *X, hk_real *x) {
+  int n = it->n;
+  hk_real *k = it->k[0], *d = it->tmp2;
+  /* half kick, drift, half kick; positions move with the half-step velocities */
+  for (int pass = 0; pass < 3; pass++) {
+    ode->f(ode->ctx, x, k);
+    int want = pass == 1 ? HK_ODE_POS : HK_ODE_VEL;
+    hk_coef c = pass == 1 ? it->hb[0] : it->hg;
+    for (int q = 0; q < n; q++) d[q] = ode->kind[q] == want ? hk_coef_mul(c, k[q]) : HK_R(0);
+#if HK_ACC_IS_REAL
+    add_inc(n, X, x, d);
+#else
+    for (int q = 0; q < n; q++)
+      if (ode->kind[q] == want) {
+        X[q] = hk_acc_madd(X[q], c, k[q]);
+        x[q] = hk_acc_real(X[q]);
+      }
+#endif
+  }
+  return 0;
+}
+
+unsigned hk_int_step(hk_integrator *it, const hk_ode *ode, hk_acc *X, hk_real *x) {
+  int n = it->n;
+  unsigned fl = 0;
+  switch (it->method) {
+  case HK_EULER: erk(it, ode, 1, false, x); finish(it, 1, n, X, x); break;
+  case HK_HEUN:
+  case HK_MIDPOINT: erk(it, ode, 2, false, x); finish(it, 2, n, X, x); break;
+  case HK_RK4: hk_rk4_inline(it, ode->f, ode->ctx, n, X, x, it->k, it->tmp); break;
+  case HK_DOPRI5: {
+    bool reuse = it->fsal_valid;
+    if (reuse)
+      for (int q = 0; q < n; q++) it->k[0][q] = it->k[6][q];
+    erk(it, ode, 7, reuse, x);
+    hk_real e = HK_R(0);
+    for (int q = 0; q < n; q++) {
+      hk_real s = HK_R(0);
+      for (int j = 0; j < 7; j++)
+        if (coef_nz(it->he[j])) s = hk_coef_madd(s, it->he[j], it->k[j][q]);
+      e = hk_max(e, hk_abs(s));
+    }
+    it->err_est = e;
+    finish(it, 7, n, X, x);
+    it->fsal_valid = true;
+    break;
+  }
+  case HK_IMPLICIT_EULER:
+  case HK_IMPLICIT_MIDPOINT:
+  case HK_TRAPEZOID: {
+    hk_real *f0 = it->k[0], *z = it->z;
+    ode->f(ode->ctx, x, f0);
+    fl = prepare(it, ode, x, f0);
+    if (fl) break;
+    if (it->method == HK_TRAPEZOID) {
+      /* z = h/2 (f(x) + f(x + z)) */
+      fl = newton1(it, ode, x, f0, true, z);
+      add_inc(n, X, x, z);
+    } else if (it->method == HK_IMPLICIT_EULER) {
+      fl = newton1(it, ode, x, f0, false, z);
+      add_inc(n, X, x, z);
+    } else {
+      /* w = h/2 f(x + w), x1 = x + 2w: the increment added twice keeps it exact in hk_acc */
+      fl = newton1(it, ode, x, f0, false, z);
+      add_inc(n, X, x, z);
+      add_inc(n, X, x, z);
+    }
+    break;
+  }
+  case HK_RADAU3: {
+    hk_real *f0 = it->k[0];
+    ode->f(ode->ctx, x, f0);
+    fl = prepare(it, ode, x, f0);
+    if (fl) break;
+    fl = newton_radau(it, ode, x, f0);
+    add_inc(n, X, x, it->z + n); /* stiffly accurate: x1 = x + z2 (14.206) */
+    break;
+  }
+  case HK_ROSENBROCK2: fl = step_rosenbrock(it, ode, X, x); break;
+  case HK_VERLET: fl = step_verlet(it, ode, X, x); break;
+  default: break;
+  }
+  if (fl & HK_STEP_NEWTON_FAIL) it->newton_nonconv++;
+  if (fl & HK_STEP_SINGULAR) it->singular++;
+  return fl;
+}

@@ -1,0 +1,99 @@
+/* hk_model.h - the model interface: a constant class descriptor plus caller-owned instances.
+ *
+ * A model states physics only. Its class is a constant descriptor: name, seed section, counts,
+ * a metadata table for every state, input, output and parameter, which outputs feed through
+ * directly from which inputs, and functions. The kernel does everything else: storage,
+ * ordering, stepping, parameter validation against the metadata, faults.
+ *
+ * Numbers: parameters arrive in SI units as double and init turns them, once and off the
+ * real-time path, into the per-unit coefficients (hk_real) that the step functions use.
+ * Signals and states are per-unit: each declares its `scale`, the SI value of 1.0 (its base);
+ * connected signals must share scale and unit (checked at init).
+ *
+ * Models are time-invariant: a time-varying excitation enters as an input.
+ * Instance storage comes from the caller; its size is the compile-time constant `size`.
+ * Nothing here allocates.
+ */
+#ifndef HK_MODEL_H
+#define HK_MODEL_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "hk_real.h"
+#include "hk_status.h"
+
+/* ---- metadata ------------------------------------------------------------------------- */
+
+/** What a state is, for methods that need to know (Stormer-Verlet). */
+typedef enum hk_xkind {
+  HK_X_OTHER = 0, /**< a first-order state */
+  HK_X_POS = 1,   /**< a position whose derivative depends on velocity states only */
+  HK_X_VEL = 2    /**< a velocity */
+} hk_xkind;
+
+/** Metadata of one state, input, output or parameter. */
+typedef struct hk_var {
+  const char *name;  /**< short name, unique within the model, e.g. "i_a" */
+  const char *unit;  /**< SI unit of the base, e.g. "A" */
+  double min;        /**< smallest allowed value (per-unit for signals, SI for parameters) */
+  double max;        /**< largest allowed value */
+  double nominal;    /**< nominal value; a state's default initial value */
+  double scale;      /**< SI value of 1.0 per-unit (1 for parameters and unscaled signals) */
+  hk_xkind kind;     /**< for states: position, velocity or other */
+} hk_var;
+
+/* ---- model class ---------------------------------------------------------------------- */
+
+/** Initialise coefficients from SI parameters p[np]; refuse with a message naming the parameter. */
+typedef hk_status (*hk_init_fn)(void *inst, const double *p, hk_msg *msg);
+/** Initial continuous and discrete state (optional; default: state nominal values, d = 0). */
+typedef void (*hk_start_fn)(const void *inst, hk_real *x, int32_t *d);
+/** Outputs y[ny] from state and inputs. */
+typedef void (*hk_outputs_fn)(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u,
+                              hk_real *y);
+/** Derivatives dx[nx] from state and inputs. */
+typedef void (*hk_derivs_fn)(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u,
+                             hk_real *dx);
+/** Partial derivatives, dense row-major: dfdx[nx*nx], dfdu[nx*nu], dydx[ny*nx], dydu[ny*nu]. */
+typedef void (*hk_partials_fn)(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u,
+                               hk_real *dfdx, hk_real *dfdu, hk_real *dydx, hk_real *dydu);
+/** Discrete update after each accepted step: mode logic, integer states, resets of x. */
+typedef void (*hk_update_fn)(const void *inst, hk_real *x, int32_t *d, const hk_real *u);
+/** Projection after each step (e.g. renormalise a quaternion). */
+typedef void (*hk_project_fn)(const void *inst, hk_real *x);
+/** Stored energy in joules (double: diagnostics only, never on the step path). */
+typedef double (*hk_energy_fn)(const void *inst, const hk_real *x, const int32_t *d);
+
+/** A model class: constant, shared by all instances. */
+typedef struct hk_model_class {
+  const char *name;           /**< e.g. "dc_motor" */
+  const char *section;        /**< seed section and catalogue id, e.g. "§3.3 (E5)" */
+  uint8_t nx, nu, ny, np, nd; /**< counts: states, inputs, outputs, parameters, discrete states */
+  const hk_var *x, *u, *y, *p; /**< metadata tables (may be NULL when the count is 0) */
+  const char *const *d_names;  /**< names of the discrete states (NULL when nd = 0) */
+  const uint32_t *feedthrough; /**< per output, bit k set if input k feeds through; NULL: none */
+  size_t size;                 /**< instance size in bytes */
+  hk_init_fn init;             /**< required */
+  hk_start_fn start;           /**< optional */
+  hk_outputs_fn outputs;       /**< required when ny > 0 */
+  hk_derivs_fn derivs;         /**< required when nx > 0 */
+  hk_partials_fn partials;     /**< optional: analytic partials (else finite differences) */
+  hk_update_fn update;         /**< optional */
+  hk_project_fn project;       /**< optional */
+  hk_energy_fn energy;         /**< optional */
+} hk_model_class;
+
+/** Largest number of inputs one model may have (feedthrough masks are 32 bits). */
+#define HK_MODEL_MAX_INPUTS 32
+
+/** Check p[np] against the class's parameter table: NaN, Inf, [min, max]. Names the parameter. */
+hk_status hk_model_check_params(const hk_model_class *cls, const double *p, hk_msg *msg);
+
+/** Check that a class descriptor is consistent (counts, tables, required functions). */
+hk_status hk_model_check_class(const hk_model_class *cls, hk_msg *msg);
+
+/** Index of the variable called name in table t[n], or -1. */
+int hk_var_find(const hk_var *t, int n, const char *name);
+
+#endif

@@ -1,0 +1,31 @@
+/* elastic_shaft.h - torsional spring and damper between two rotating bodies.
+ *
+ * Seed §3.5.2 (catalogue E7), eqs (3.100)-(3.101) and (1.132)-(1.134): the deflection
+ * dtheta = theta_a - theta_b is the state, so nothing grows without bound (catalogue §0.2.7):
+ *   d(dtheta)/dt = w_a - w_b,    T = K_s dtheta + D_s (w_a - w_b).
+ * State dtheta [rad]; inputs w_a, w_b [rad/s]; output T [N m], the torque the shaft applies
+ * to body b (and the reaction on body a). T feeds through from both inputs (the damper).
+ * Stored energy K_s dtheta^2/2.
+ */
+#ifndef HK_ELASTIC_SHAFT_H
+#define HK_ELASTIC_SHAFT_H
+
+#include "hk_model.h"
+
+/** Coefficients derived at init. */
+typedef struct hk_elastic_shaft {
+  hk_real k, d;
+  double k_si;
+} hk_elastic_shaft;
+
+/** The class descriptor. */
+extern const hk_model_class hk_elastic_shaft_class;
+
+/** Output torque; u = (w_a, w_b). */
+static inline hk_real hk_elastic_shaft_torque(const hk_elastic_shaft *p, const hk_real *x, const hk_real *u) {
+  return hk_add(hk_mul(p->k, x[0]), hk_mul(p->d, hk_sub(u[0], u[1])));
+}
+/** Derivative of the deflection. */
+static inline void hk_elastic_shaft_derivs(const hk_real *u, hk_real *dx) { dx[0] = hk_sub(u[0], u[1]); }
+
+#endif

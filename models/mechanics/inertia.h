@@ -1,0 +1,25 @@
+/* inertia.h - rigid rotating body with viscous friction, driven by a torque.
+ *
+ * Seed §3.2.2 (catalogue E1), eq (3.1): J dw/dt = T - B w.
+ * State w [rad/s]; input T [N m]; output w. Stored energy J w^2/2.
+ */
+#ifndef HK_INERTIA_H
+#define HK_INERTIA_H
+
+#include "hk_model.h"
+
+/** Coefficients derived at init. */
+typedef struct hk_inertia {
+  hk_real inv_j, b_j;
+  double j;
+} hk_inertia;
+
+/** The class descriptor. */
+extern const hk_model_class hk_inertia_class;
+
+/** Derivative; u = (T). */
+static inline void hk_inertia_derivs(const hk_inertia *p, const hk_real *x, const hk_real *u, hk_real *dx) {
+  dx[0] = hk_sub(hk_mul(p->inv_j, u[0]), hk_mul(p->b_j, x[0]));
+}
+
+#endif

@@ -1,0 +1,28 @@
+/* mass_spring_damper.h - mass on a linear spring and damper, driven by a force.
+ *
+ * Seed §2.3.4 (Example: Mass-spring-damper), m x'' + c x' + k x = F.
+ * States x [m] (position), v [m/s] (velocity); input F [N]; outputs x, v.
+ * Stored energy k x^2/2 + m v^2/2. Per-unit bases are 1 m, 1 m/s, 1 N: keep |x|, |v| and the
+ * coefficients k/m, c/m, 1/m below about 3e4 for the Q15.16 build (init refuses otherwise).
+ */
+#ifndef HK_MASS_SPRING_DAMPER_H
+#define HK_MASS_SPRING_DAMPER_H
+
+#include "hk_model.h"
+
+/** Coefficients derived at init. */
+typedef struct hk_msd {
+  hk_real k_m, c_m, inv_m; /* k/m, c/m, 1/m */
+  double m, k;             /* SI, for the energy */
+} hk_msd;
+
+/** The class descriptor. */
+extern const hk_model_class hk_msd_class;
+
+/** Derivatives (inline so composed plants pay no call). */
+static inline void hk_msd_derivs(const hk_msd *p, const hk_real *x, const hk_real *u, hk_real *dx) {
+  dx[0] = x[1];
+  dx[1] = hk_sub(hk_sub(hk_mul(p->inv_m, u[0]), hk_mul(p->k_m, x[0])), hk_mul(p->c_m, x[1]));
+}
+
+#endif

@@ -1,0 +1,56 @@
+/* servo4.c - the servo4 reference plant in its run-time form, and the composed set-up. */
+#include "plants/servo4.h"
+
+static hk_dc_motor motor;
+static hk_elastic_shaft shaft;
+static hk_inertia load;
+
+static hk_status build_with(hk_system *s, double l_a) {
+  double pm[5] = {1.0, l_a, 0.05, 1e-4, 0.0};
+  hk_status st = hk_sys_add(s, &hk_dc_motor_class, "motor", &motor, sizeof motor, pm);
+  if (st == HK_OK) st = hk_sys_add(s, &hk_elastic_shaft_class, "shaft", &shaft, sizeof shaft, NULL);
+  if (st == HK_OK) st = hk_sys_add(s, &hk_inertia_class, "load", &load, sizeof load, NULL);
+  if (st == HK_OK) st = hk_sys_input(s, "u_a", "motor.u_a");
+  if (st == HK_OK) st = hk_sys_connect(s, "motor.w_m", "shaft.w_a");
+  if (st == HK_OK) st = hk_sys_connect(s, "load.w", "shaft.w_b");
+  if (st == HK_OK) st = hk_sys_connect(s, "shaft.T", "motor.T_L");
+  if (st == HK_OK) st = hk_sys_connect(s, "shaft.T", "load.T");
+  if (st == HK_OK) st = hk_sys_output(s, "i_a", "motor.i_a");
+  if (st == HK_OK) st = hk_sys_output(s, "w_m", "motor.w_m");
+  if (st == HK_OK) st = hk_sys_output(s, "w_L", "load.w");
+  if (st == HK_OK) st = hk_sys_output(s, "T_shaft", "shaft.T");
+  return st;
+}
+
+static hk_status build(hk_system *s) { return build_with(s, 1e-3); }
+static hk_status build_stiff(hk_system *s) { return build_with(s, 1e-5); }
+
+static void defaults(hk_system *s) { hk_sys_set_input(s, hk_sys_find_input(s, "u_a"), HK_R(12)); }
+
+#define SERVO_DOUBLE HK_ALL_METHODS & ~HK_M(HK_VERLET)
+#define SERVO_FIXED                                                                               \
+  (HK_M(HK_EULER) | HK_M(HK_HEUN) | HK_M(HK_MIDPOINT) | HK_M(HK_RK4) | HK_M(HK_DOPRI5) |          \
+   HK_M(HK_ROSENBROCK2) | HK_M(HK_IMPLICIT_EULER))
+
+const hk_plant hk_plant_servo4 = {
+    "servo4", "DC motor driving an elastic two-mass load at 12 V (seed §3.5; ANCHORS.md)",
+    {SERVO_DOUBLE, SERVO_DOUBLE, SERVO_FIXED}, HK_RK4, 1e-4, 2.0, build, defaults};
+
+/* L_a = 1e-5 puts the electrical pole at h*lambda = -10 for h = 1e-4: explicit methods diverge;
+ * in the fixed build 1/L_a = 1e5 does not fit Q15.16, so it is a floating-point plant only */
+const hk_plant hk_plant_servo4_stiff = {
+    "servo4_stiff", "servo4 with L_a = 1e-5 H: stiff electrical pole (h*lambda = -10 at h = 1e-4)",
+    {SERVO_DOUBLE, SERVO_DOUBLE, 0}, HK_ROSENBROCK2, 1e-4, 0.5, build_stiff, defaults};
+
+hk_status hk_servo4_init(hk_servo4 *p, const double *pm, const double *ps, const double *pl, hk_msg *msg) {
+  static const double nm[5] = {1.0, 1e-3, 0.05, 1e-4, 0.0}, ns[2] = {50, 0.01}, nl[2] = {1e-3, 1e-3};
+  const double *a = pm ? pm : nm, *b = ps ? ps : ns, *c = pl ? pl : nl;
+  hk_status st = hk_model_check_params(&hk_dc_motor_class, a, msg);
+  if (st == HK_OK) st = hk_dc_motor_class.init(&p->motor, a, msg);
+  if (st == HK_OK) st = hk_model_check_params(&hk_elastic_shaft_class, b, msg);
+  if (st == HK_OK) st = hk_elastic_shaft_class.init(&p->shaft, b, msg);
+  if (st == HK_OK) st = hk_model_check_params(&hk_inertia_class, c, msg);
+  if (st == HK_OK) st = hk_inertia_class.init(&p->load, c, msg);
+  p->u_a = HK_R(12);
+  return st;
+}

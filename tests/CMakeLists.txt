@@ -1,0 +1,13 @@
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CMOCKA REQUIRED cmocka)
+
+add_library(hk_testutil STATIC support/hk_test.c)
+target_include_directories(hk_testutil PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support ${CMOCKA_INCLUDE_DIRS})
+target_link_libraries(hk_testutil PUBLIC hk_kernel hk_options)
+
+file(GLOB HK_TEST_DIRS CONFIGURE_DEPENDS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(d ${HK_TEST_DIRS})
+  if(IS_DIRECTORY ${d} AND EXISTS ${d}/CMakeLists.txt)
+    add_subdirectory(${d})
+  endif()
+endforeach()

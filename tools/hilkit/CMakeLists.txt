@@ -1,0 +1,2 @@
+add_executable(hilkit main.c)
+target_link_libraries(hilkit PRIVATE hk_models hk_kernel hk_options)

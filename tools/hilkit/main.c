@@ -1,0 +1,181 @@
+/* hilkit - the main program: run a built-in plant and write its trajectory as CSV.
+ *
+ *   hilkit run PLANT [--method M] [--h SECONDS] [--t SECONDS] [--every N] [--out FILE]
+ *   hilkit list
+ *   hilkit --help
+ *
+ * CSV: a header line "t,<state names>,<output names>" then one row every N steps, values in
+ * SI units (per-unit values times their scale), %.17g so that a reader gets the exact doubles.
+ */
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "hk_plant.h"
+#include "plants/plants.h"
+
+static hk_system sys;
+
+static void usage(FILE *f) {
+  fprintf(f,
+          "hilkit - fixed-step, allocation-free plant simulation\n"
+          "\n"
+          "usage:\n"
+          "  hilkit run PLANT [options]   run a built-in plant, write CSV\n"
+          "  hilkit list                  list the built-in plants and methods\n"
+          "  hilkit --help                this text\n"
+          "\n"
+          "run options:\n"
+          "  --method M   integration method (default: the plant's); one of\n"
+          "               euler heun midpoint rk4 dopri5 implicit_euler trapezoid\n"
+          "               implicit_midpoint radau3 rosenbrock2 verlet\n"
+          "  --h S        step in seconds (default: the plant's)\n"
+          "  --t S        duration in seconds (default: the plant's)\n"
+          "  --every N    write every N-th step (default 1)\n"
+          "  --out FILE   CSV file (default: standard output)\n"
+          "\n"
+          "scalar build: %s\n",
+          HK_SCALAR_NAME);
+}
+
+static int parse_double(const char *s, double *out) {
+  char *end;
+  errno = 0;
+  double v = strtod(s, &end);
+  if (errno || end == s || *end) return -1;
+  *out = v;
+  return 0;
+}
+
+static int cmd_list(void) {
+  printf("plants (%s build):\n", HK_SCALAR_NAME);
+  for (int i = 0; hk_plants[i]; i++) {
+    const hk_plant *p = hk_plants[i];
+    printf("  %-14s %s\n  %-14s default %s, h = %g s, t = %g s; methods:", p->name, p->doc, "",
+           hk_method_name(p->method), p->h, p->t_end);
+    uint32_t m = hk_plant_methods(p);
+    if (!m) printf(" none in this build");
+    for (int k = 0; k < HK_METHOD_COUNT; k++)
+      if (m & HK_M(k)) printf(" %s", hk_method_name((hk_method)k));
+    printf("\n");
+  }
+  return 0;
+}
+
+static void write_row(FILE *f, hk_system *s) {
+  hk_sys_update_outputs(s);
+  fprintf(f, "%.17g", hk_sys_time(s));
+  for (int q = 0; q < s->nx; q++) {
+    int m = 0;
+    while (m + 1 < s->nm && s->m[m + 1].x0 <= q) m++;
+    double scale = s->m[m].cls->x[q - s->m[m].x0].scale;
+    fprintf(f, ",%.17g", hk_to_double(hk_sys_state(s, q)) * scale);
+  }
+  for (int o = 0; o < s->n_ext_out; o++)
+    fprintf(f, ",%.17g", hk_to_double(hk_sys_get_output(s, o)) * s->sig_scale[s->ext_out_sig[o]]);
+  fputc('\n', f);
+}
+
+static int cmd_run(int argc, char **argv) {
+  if (argc < 1) {
+    fprintf(stderr, "hilkit run: name a plant (hilkit list shows them)\n");
+    return 2;
+  }
+  const hk_plant *p = hk_plant_find(argv[0]);
+  if (!p) {
+    fprintf(stderr, "hilkit run: no plant called '%s' (hilkit list shows them)\n", argv[0]);
+    return 2;
+  }
+  hk_method m = p->method;
+  double h = p->h, t_end = p->t_end, every_d = 1;
+  const char *out = NULL;
+  for (int i = 1; i < argc; i++) {
+    const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
+    if (!v) {
+      fprintf(stderr, "hilkit run: option %s needs a value\n", a);
+      return 2;
+    }
+    i++;
+    if (!strcmp(a, "--method")) {
+      int k = hk_method_find(v);
+      if (k < 0) {
+        fprintf(stderr, "hilkit run: unknown method '%s' (see hilkit --help)\n", v);
+        return 2;
+      }
+      m = (hk_method)k;
+    } else if (!strcmp(a, "--h")) {
+      if (parse_double(v, &h) || !(h > 0)) {
+        fprintf(stderr, "hilkit run: --h %s: the step must be a positive number of seconds\n", v);
+        return 2;
+      }
+    } else if (!strcmp(a, "--t")) {
+      if (parse_double(v, &t_end) || !(t_end >= 0)) {
+        fprintf(stderr, "hilkit run: --t %s: the duration must be a non-negative number of seconds\n", v);
+        return 2;
+      }
+    } else if (!strcmp(a, "--every")) {
+      if (parse_double(v, &every_d) || !(every_d >= 1) || every_d > 1e9) {
+        fprintf(stderr, "hilkit run: --every %s: must be a whole number >= 1\n", v);
+        return 2;
+      }
+    } else if (!strcmp(a, "--out")) {
+      out = v;
+    } else {
+      fprintf(stderr, "hilkit run: unknown option %s (see hilkit --help)\n", a);
+      return 2;
+    }
+  }
+  hk_status st = hk_plant_setup(p, &sys, m, h, NULL, HK_GUARD_STOP);
+  if (st != HK_OK) {
+    fprintf(stderr, "hilkit run: %s: %s\n", hk_status_name(st), sys.msg.text);
+    return 1;
+  }
+  FILE *f = out ? fopen(out, "w") : stdout;
+  if (!f) {
+    fprintf(stderr, "hilkit run: cannot write %s: %s\n", out, strerror(errno));
+    return 1;
+  }
+  fprintf(f, "t");
+  for (int q = 0; q < sys.nx; q++) {
+    char name[HK_MAX_NAME];
+    hk_sys_state_name(&sys, q, name, sizeof name);
+    fprintf(f, ",%s", name);
+  }
+  for (int o = 0; o < sys.n_ext_out; o++) fprintf(f, ",%s", sys.ext_out_name[o]);
+  fputc('\n', f);
+  unsigned long long steps = (unsigned long long)(t_end / h + 0.5), every = (unsigned long long)every_d;
+  write_row(f, &sys);
+  int rc = 0;
+  for (unsigned long long n = 1; n <= steps; n++) {
+    st = hk_sys_step(&sys);
+    if (st != HK_OK) {
+      char name[HK_MAX_NAME];
+      hk_sys_state_name(&sys, sys.st.fault_state, name, sizeof name);
+      fprintf(stderr, "hilkit run: stopped at t = %.9g s: state %s is NaN, infinite or out of range\n",
+              hk_sys_time(&sys), name);
+      rc = 1;
+      break;
+    }
+    if (n % every == 0 || n == steps) write_row(f, &sys);
+  }
+  if (out) fclose(f);
+  const hk_sys_status *ss = &sys.st;
+  fprintf(stderr,
+          "hilkit run: %s, %s, h = %g s, %llu steps to t = %.9g s; saturations %u, div by zero %u, "
+          "Newton misses %u, singular %u\n",
+          p->name, hk_method_name(m), h, (unsigned long long)ss->steps, hk_sys_time(&sys), ss->saturations,
+          ss->div_by_zero, ss->newton_nonconv, ss->singular);
+  return rc;
+}
+
+int main(int argc, char **argv) {
+  if (argc < 2 || !strcmp(argv[1], "--help") || !strcmp(argv[1], "-h") || !strcmp(argv[1], "help")) {
+    usage(argc < 2 ? stderr : stdout);
+    return argc < 2 ? 2 : 0;
+  }
+  if (!strcmp(argv[1], "run")) return cmd_run(argc - 2, argv + 2);
+  if (!strcmp(argv[1], "list")) return cmd_list();
+  fprintf(stderr, "hilkit: unknown command '%s' (hilkit --help)\n", argv[1]);
+  return 2;
+}
