@@ -529,6 +529,10 @@ hk_status hk_sys_step2(hk_system *s) {
   for (int q = 0; q < s->nd; q++) s->d_good[q] = s->d[q];
   unsigned fl = hk_int_step(&s->integ, &s->ode, s->X, s->x);
   (void)fl;
+#if HK_ACC_IS_REAL
+  /* the floating builds integrate the view itself; keep the master copy in step */
+  for (int q = 0; q < s->nx; q++) s->X[q] = s->x[q];
+#endif
   if (s->has_update || s->has_project) {
     int changed = 0;
     if (s->has_update) outputs_at(s, s->x);

@@ -28,9 +28,9 @@ static hk_status build_stiff(hk_system *s) { return build_with(s, 1e-5); }
 static void defaults(hk_system *s) { hk_sys_set_input(s, hk_sys_find_input(s, "u_a"), HK_R(12)); }
 
 #define SERVO_DOUBLE HK_ALL_METHODS & ~HK_M(HK_VERLET)
-#define SERVO_FIXED                                                                               \
-  (HK_M(HK_EULER) | HK_M(HK_HEUN) | HK_M(HK_MIDPOINT) | HK_M(HK_RK4) | HK_M(HK_DOPRI5) |          \
-   HK_M(HK_ROSENBROCK2) | HK_M(HK_IMPLICIT_EULER))
+/* fixed point: explicit methods only; the Jacobian entry K_s/J_m = 5e5 1/s^2 is beyond
+ * Q15.16, so implicit methods need the time-scaled per-unit models of the model library */
+#define SERVO_FIXED (HK_M(HK_EULER) | HK_M(HK_HEUN) | HK_M(HK_MIDPOINT) | HK_M(HK_RK4) | HK_M(HK_DOPRI5))
 
 const hk_plant hk_plant_servo4 = {
     "servo4", "DC motor driving an elastic two-mass load at 12 V (seed §3.5; ANCHORS.md)",

@@ -1,0 +1,283 @@
+/* test_system.c - systems: ordering, algebraic loops, refusals with named messages, guard
+ * policies, parameter swaps at step boundaries, step split, save/restore, time t0 + n*h.
+ * Builds: double, float, fixed (values used are exact in all three; NaN checks are floating only). */
+#include <math.h>
+#include <string.h>
+
+#include "hk_test.h"
+#include "hk_plant.h"
+#include "hk_system.h"
+#include "mechanics/inertia.h"
+#include "mechanics/mass_spring_damper.h"
+#include "plants/plants.h"
+#include "plants/servo4.h"
+#include "test_models.h"
+
+static hk_system sys;
+static tm_gain g[4];
+static tm_growth gr[2];
+static hk_msd msd;
+static hk_inertia in1;
+
+static void expect_msg(const char *needle) {
+  if (strstr(sys.msg.text, needle) == NULL) {
+    print_error("message \"%s\" does not name \"%s\"\n", sys.msg.text, needle);
+    fail();
+  }
+}
+
+static void test_algebraic_loop_named(void **state) {
+  (void)state;
+  hk_sys_clear(&sys);
+  double k = 0.5;
+  assert_int_equal(hk_sys_add(&sys, &tm_gain_class, "alpha", &g[0], sizeof g[0], &k), HK_OK);
+  assert_int_equal(hk_sys_add(&sys, &tm_gain_class, "beta", &g[1], sizeof g[1], &k), HK_OK);
+  assert_int_equal(hk_sys_add(&sys, &tm_gain_class, "gamma", &g[2], sizeof g[2], &k), HK_OK);
+  assert_int_equal(hk_sys_add(&sys, &tm_growth_class, "outside", &gr[0], sizeof gr[0], NULL), HK_OK);
+  /* alpha -> beta -> gamma -> alpha is a loop; outside only reads from it */
+  assert_int_equal(hk_sys_connect(&sys, "alpha.y", "beta.u"), HK_OK);
+  assert_int_equal(hk_sys_connect(&sys, "beta.y", "gamma.u"), HK_OK);
+  assert_int_equal(hk_sys_connect(&sys, "gamma.y", "alpha.u"), HK_OK);
+  assert_int_equal(hk_sys_connect(&sys, "gamma.y", "outside.u"), HK_OK);
+  assert_int_equal(hk_sys_finalize(&sys, HK_RK4, 1e-3, 0, NULL, HK_GUARD_STOP), HK_ELOOP);
+  expect_msg("alpha");
+  expect_msg("beta");
+  expect_msg("gamma");
+  assert_null(strstr(sys.msg.text, "outside"));
+}
+
+static void test_self_loop_named(void **state) {
+  (void)state;
+  hk_sys_clear(&sys);
+  assert_int_equal(hk_sys_add(&sys, &tm_gain_class, "echo", &g[0], sizeof g[0], NULL), HK_OK);
+  assert_int_equal(hk_sys_add(&sys, &tm_growth_class, "x", &gr[0], sizeof gr[0], NULL), HK_OK);
+  assert_int_equal(hk_sys_connect(&sys, "echo.y", "echo.u"), HK_OK);
+  assert_int_equal(hk_sys_connect(&sys, "echo.y", "x.u"), HK_OK);
+  assert_int_equal(hk_sys_finalize(&sys, HK_RK4, 1e-3, 0, NULL, HK_GUARD_STOP), HK_ELOOP);
+  expect_msg("echo");
+}
+
+/* a chain declared out of order is evaluated in the right order: the oracle is the product of
+ * the gains applied to the input, and msd's acceleration F/m with m = 1 */
+static void test_chain_out_of_order(void **state) {
+  (void)state;
+  hk_sys_clear(&sys);
+  double k3 = 4, k2 = 0.5, k1 = 3;
+  assert_int_equal(hk_sys_add(&sys, &hk_msd_class, "mass", &msd, sizeof msd, NULL), HK_OK);
+  assert_int_equal(hk_sys_add(&sys, &tm_gain_class, "c", &g[2], sizeof g[2], &k3), HK_OK);
+  assert_int_equal(hk_sys_add(&sys, &tm_gain_class, "b", &g[1], sizeof g[1], &k2), HK_OK);
+  assert_int_equal(hk_sys_add(&sys, &tm_gain_class, "a", &g[0], sizeof g[0], &k1), HK_OK);
+  assert_int_equal(hk_sys_connect(&sys, "c.y", "mass.F"), HK_OK);
+  assert_int_equal(hk_sys_connect(&sys, "b.y", "c.u"), HK_OK);
+  assert_int_equal(hk_sys_connect(&sys, "a.y", "b.u"), HK_OK);
+  assert_int_equal(hk_sys_input(&sys, "cmd", "a.u"), HK_OK);
+  assert_int_equal(hk_sys_output(&sys, "force", "c.y"), HK_OK);
+  assert_int_equal(hk_sys_finalize(&sys, HK_RK4, 1e-3, 0, NULL, HK_GUARD_STOP), HK_OK);
+  hk_sys_set_input(&sys, hk_sys_find_input(&sys, "cmd"), HK_R(0.25));
+  assert_int_equal(hk_sys_step1(&sys), HK_OK);
+  hk_assert_close(hk_to_double(hk_sys_get_output(&sys, hk_sys_find_output(&sys, "force"))), 1.5, 0);
+  hk_real x[2] = {HK_R(0), HK_R(0)}, dx[2];
+  hk_sys_rhs(&sys, x, dx);
+  hk_assert_close(hk_to_double(dx[1]), 1.5, 0); /* F/m with m = 1 kg, k x = c v = 0 */
+}
+
+static void test_bad_parameters_named(void **state) {
+  (void)state;
+  hk_sys_clear(&sys);
+  double neg[2] = {-1e-3, 1e-3};
+  assert_int_equal(hk_sys_add(&sys, &hk_inertia_class, "load", &in1, sizeof in1, neg), HK_EINVAL);
+  expect_msg("load");
+  expect_msg("parameter J");
+  expect_msg("[");
+  double nanp[3] = {1, NAN, 0.1};
+  assert_int_equal(hk_sys_add(&sys, &hk_msd_class, "spring", &msd, sizeof msd, nanp), HK_EINVAL);
+  expect_msg("spring");
+  expect_msg("parameter k");
+  /* zero and negative steps, NaN step */
+  assert_int_equal(hk_sys_add(&sys, &hk_msd_class, "m", &msd, sizeof msd, NULL), HK_OK);
+  assert_int_equal(hk_sys_constant(&sys, "m.F", 0), HK_OK);
+  assert_int_equal(hk_sys_finalize(&sys, HK_RK4, 0.0, 0, NULL, HK_GUARD_STOP), HK_EINVAL);
+  expect_msg("step h");
+  assert_int_equal(hk_sys_finalize(&sys, HK_RK4, NAN, 0, NULL, HK_GUARD_STOP), HK_EINVAL);
+  expect_msg("step h");
+  assert_int_equal(hk_sys_finalize(&sys, HK_RK4, -1e-3, 0, NULL, HK_GUARD_STOP), HK_EINVAL);
+  /* a storage smaller than the class needs */
+  assert_int_equal(hk_sys_add(&sys, &hk_msd_class, "small", &msd, 1, NULL), HK_EINVAL);
+  expect_msg("small");
+  /* a NaN constant */
+  hk_sys_clear(&sys);
+  assert_int_equal(hk_sys_add(&sys, &hk_msd_class, "m", &msd, sizeof msd, NULL), HK_OK);
+  assert_int_equal(hk_sys_constant(&sys, "m.F", NAN), HK_EINVAL);
+  expect_msg("m.F");
+}
+
+static void test_coefficient_range_named(void **state) {
+  (void)state;
+  /* 1/m = 1e6 fits double and float but not Q15.16: the fixed build refuses it by name */
+  hk_sys_clear(&sys);
+  double p[3] = {1e-6, 0, 0};
+  hk_status st = hk_sys_add(&sys, &hk_msd_class, "tiny", &msd, sizeof msd, p);
+#if HK_SCALAR == HK_SCALAR_FIXED
+  assert_int_equal(st, HK_EINVAL);
+  expect_msg("1/m");
+#else
+  assert_int_equal(st, HK_OK);
+#endif
+}
+
+static void test_scale_and_connection_errors(void **state) {
+  (void)state;
+  hk_sys_clear(&sys);
+  assert_int_equal(hk_sys_add(&sys, &hk_msd_class, "m", &msd, sizeof msd, NULL), HK_OK);
+  assert_int_equal(hk_sys_add(&sys, &hk_inertia_class, "r", &in1, sizeof in1, NULL), HK_OK);
+  assert_int_equal(hk_sys_connect(&sys, "m.x", "r.T"), HK_ESCALE); /* m into N m */
+  expect_msg("r.T");
+  assert_int_equal(hk_sys_connect(&sys, "m.nothing", "r.T"), HK_ENOTFOUND);
+  expect_msg("m.nothing");
+  assert_int_equal(hk_sys_connect(&sys, "m.x", "nobody.u"), HK_ENOTFOUND);
+  assert_int_equal(hk_sys_constant(&sys, "m.F", 1.0), HK_OK);
+  assert_int_equal(hk_sys_finalize(&sys, HK_RK4, 1e-3, 0, NULL, HK_GUARD_STOP), HK_EUNCONN);
+  expect_msg("r.T");
+  assert_int_equal(hk_sys_add(&sys, &hk_msd_class, "m", &msd, sizeof msd, NULL), HK_EINVAL);
+  expect_msg("twice");
+}
+
+static void test_method_checks(void **state) {
+  (void)state;
+  /* servo4 has an electrical state: Stormer-Verlet does not apply, and the plant says so */
+  assert_int_equal(hk_plant_setup(&hk_plant_servo4, &sys, HK_VERLET, 1e-4, NULL, HK_GUARD_STOP), HK_EMETHOD);
+  expect_msg("verlet");
+  /* the bare system refuses it too, with the reason */
+  hk_sys_clear(&sys);
+  assert_int_equal(hk_sys_add(&sys, &tm_growth_class, "g", &gr[0], sizeof gr[0], NULL), HK_OK);
+  assert_int_equal(hk_sys_constant(&sys, "g.u", 0), HK_OK);
+  assert_int_equal(hk_sys_finalize(&sys, HK_VERLET, 1e-3, 0, NULL, HK_GUARD_STOP), HK_EMETHOD);
+  expect_msg("position or a velocity");
+#if HK_SCALAR == HK_SCALAR_FIXED
+  assert_int_equal(hk_plant_setup(&hk_plant_servo4_stiff, &sys, HK_ROSENBROCK2, 1e-4, NULL, HK_GUARD_STOP),
+                   HK_EMETHOD);
+  expect_msg("fixed");
+  /* h times a coefficient must stay below 1 in fixed point */
+  assert_int_equal(hk_plant_setup(&hk_plant_msd, &sys, HK_RK4, 2.0, NULL, HK_GUARD_STOP), HK_EINVAL);
+  expect_msg("step h");
+#endif
+}
+
+/* growth x' = x from x = 1 leaves its range [-10, 10] at t = ln 10 = 2.3026 */
+static void setup_growth(hk_guard_policy pol) {
+  hk_sys_clear(&sys);
+  assert_int_equal(hk_sys_add(&sys, &tm_growth_class, "g", &gr[0], sizeof gr[0], NULL), HK_OK);
+  assert_int_equal(hk_sys_input(&sys, "u", "g.u"), HK_OK);
+  assert_int_equal(hk_sys_finalize(&sys, HK_RK4, 0.01, 0, NULL, pol), HK_OK);
+}
+
+static void test_guard_policies(void **state) {
+  (void)state;
+  setup_growth(HK_GUARD_STOP);
+  int n = 0;
+  while (hk_sys_step(&sys) == HK_OK && n < 1000) n++;
+  /* exp(0.01 n) = 10 at n = 230.26: the 231st step trips */
+  assert_int_equal(n, 230);
+  assert_int_equal(sys.st.fault, HK_EFAULT);
+  assert_int_equal(sys.st.fault_state, 0);
+  assert_int_equal(hk_sys_step(&sys), HK_EFAULT); /* stays stopped */
+  hk_sys_reset(&sys);
+  assert_int_equal(hk_sys_step(&sys), HK_OK);
+
+  setup_growth(HK_GUARD_HOLD);
+  for (int i = 0; i < 300; i++) assert_int_equal(hk_sys_step(&sys), HK_OK);
+  assert_int_equal(sys.st.guard_trips, 300 - 230);
+  assert_true(hk_to_double(hk_sys_state(&sys, 0)) <= 10.0);
+  assert_true(hk_to_double(hk_sys_state(&sys, 0)) > 9.9);
+
+  setup_growth(HK_GUARD_RESET);
+  for (int i = 0; i < 231; i++) assert_int_equal(hk_sys_step(&sys), HK_OK);
+  assert_int_equal(sys.st.guard_trips, 1);
+  hk_assert_close(hk_to_double(hk_sys_state(&sys, 0)), 1.0, 0);
+}
+
+#if HK_SCALAR != HK_SCALAR_FIXED
+/* floating builds only: fixed point has no NaN (hk_from_double(NaN) is 0 and counted) */
+static void test_guard_nan(void **state) {
+  (void)state;
+  setup_growth(HK_GUARD_HOLD);
+  hk_sys_set_input(&sys, 0, (hk_real)NAN);
+  assert_int_equal(hk_sys_step(&sys), HK_OK);
+  assert_int_equal(sys.st.guard_trips, 1);
+  hk_assert_close(hk_to_double(hk_sys_state(&sys, 0)), 1.0, 0); /* held, never NaN */
+}
+#endif
+
+static void test_param_swap_at_boundary(void **state) {
+  (void)state;
+  assert_int_equal(hk_plant_setup(&hk_plant_msd, &sys, HK_RK4, 1e-3, NULL, HK_GUARD_STOP), HK_OK);
+  int pk = hk_sys_find_param(&sys, "msd.k");
+  assert_true(pk >= 0);
+  assert_int_equal(hk_sys_find_param(&sys, "msd.nope"), -1);
+  hk_real x[2] = {HK_R(1), HK_R(0)}, dx[2];
+  hk_sys_rhs(&sys, x, dx);
+  hk_assert_close(hk_to_double(dx[1]), -4.0, 0); /* -k x / m, nominal k = 4 */
+  /* refused: negative stiffness, named; the old value stays */
+  assert_int_equal(hk_sys_param_request(&sys, pk, -1.0), HK_EINVAL);
+  expect_msg("msd");
+  expect_msg("parameter k");
+  assert_int_equal(hk_sys_param_request(&sys, pk, 9.0), HK_OK);
+  assert_int_equal(hk_sys_param_request(&sys, pk, 2.0), HK_EBUSY);
+  hk_sys_rhs(&sys, x, dx);
+  hk_assert_close(hk_to_double(dx[1]), -4.0, 0); /* not before the step boundary */
+  assert_int_equal(hk_sys_step(&sys), HK_OK);
+  hk_sys_rhs(&sys, x, dx);
+  hk_assert_close(hk_to_double(dx[1]), -9.0, 0);
+  assert_int_equal(sys.st.param_swaps, 1);
+  hk_assert_close(sys.p[pk], 9.0, 0);
+}
+
+static void test_step_split_and_snapshots(void **state) {
+  (void)state;
+  static hk_sys_snap snap;
+  hk_real a[4], b[4];
+  /* step1, inject the input, step2 == set the input, then step */
+  assert_int_equal(hk_plant_setup(&hk_plant_servo4, &sys, HK_RK4, 1e-4, NULL, HK_GUARD_STOP), HK_OK);
+  int u = hk_sys_find_input(&sys, "u_a");
+  for (int i = 0; i < 100; i++) {
+    assert_int_equal(hk_sys_step1(&sys), HK_OK);
+    hk_sys_set_input(&sys, u, hk_lt(hk_sys_get_output(&sys, 0), HK_R(2)) ? HK_R(12) : HK_R(6));
+    assert_int_equal(hk_sys_step2(&sys), HK_OK);
+  }
+  hk_sys_save(&sys, &snap);
+  for (int i = 0; i < 100; i++) assert_int_equal(hk_sys_step(&sys), HK_OK);
+  memcpy(a, sys.x, sizeof a);
+  hk_sys_restore(&sys, &snap);
+  assert_true(sys.n == 100);
+  for (int i = 0; i < 100; i++) assert_int_equal(hk_sys_step(&sys), HK_OK);
+  memcpy(b, sys.x, sizeof b);
+  assert_memory_equal(a, b, sizeof a);
+  hk_sys_reset(&sys);
+  assert_true(sys.n == 0);
+  hk_assert_close(hk_to_double(hk_sys_state(&sys, 1)), 0.0, 0);
+}
+
+/* time is t0 + n*h: after 10^6 steps of 1e-4 from 0, exactly 100 (a running sum gives
+ * 100.00000000219612 in double) */
+static void test_time_exact(void **state) {
+  (void)state;
+  assert_int_equal(hk_plant_setup(&hk_plant_msd, &sys, HK_EULER, 1e-4, NULL, HK_GUARD_STOP), HK_OK);
+  for (int i = 0; i < 1000000; i++) hk_sys_step2(&sys);
+  assert_true(sys.n == 1000000u);
+  assert_true(hk_sys_time(&sys) == 100.0);
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_algebraic_loop_named),   cmocka_unit_test(test_self_loop_named),
+      cmocka_unit_test(test_chain_out_of_order),     cmocka_unit_test(test_bad_parameters_named),
+      cmocka_unit_test(test_coefficient_range_named), cmocka_unit_test(test_scale_and_connection_errors),
+      cmocka_unit_test(test_method_checks),          cmocka_unit_test(test_guard_policies),
+#if HK_SCALAR != HK_SCALAR_FIXED
+      cmocka_unit_test(test_guard_nan),
+#endif
+      cmocka_unit_test(test_param_swap_at_boundary),
+      cmocka_unit_test(test_step_split_and_snapshots), cmocka_unit_test(test_time_exact),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}
