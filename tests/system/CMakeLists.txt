@@ -1,2 +1,5 @@
 hk_add_test(test_system SOURCES test_system.c test_models.c BUILDS double float fixed)
 hk_add_test(test_servo4 SOURCES test_servo4.c BUILDS double float fixed)
+if(NOT HK_SANITIZE)
+  hk_add_test(test_sys_noheap SOURCES test_sys_noheap.c BUILDS double float fixed)
+endif()
