@@ -192,19 +192,6 @@ static void finish(const hk_integrator *it, int s, int n, hk_acc *X, hk_real *x)
   }
 }
 
-/* X += d (an increment in hk_real) */
-static void add_inc(int n, hk_acc *X, hk_real *x, const hk_real *d) {
-  for (int q = 0; q < n; q++) {
-#if HK_ACC_IS_REAL
-    (void)X;
-    x[q] = x[q] + d[q];
-#else
-    X[q] = hk_acc_add(X[q], hk_acc_of(d[q]));
-    x[q] = hk_acc_real(X[q]);
-#endif
-  }
-}
-
 /* generic explicit RK on the step-scaled tableau */
 static void erk(hk_integrator *it, const hk_ode *ode, int s, bool reuse_k1, const hk_real *x) {
   int n = it->n;
@@ -292,59 +279,90 @@ static unsigned prepare(hk_integrator *it, const hk_ode *ode, const hk_real *x, 
 
 static hk_real maxabs(const hk_real *v, int n) {
   hk_real m = HK_R(0);
-  for (int q = 0; q < n; q++) m = hk_max(m, hk_abs(v[q]));
+  for (int q = 0; q < n; q++) {
+    if (!hk_isfinite(v[q])) return HK_REAL_MAX; /* hk_max drops NaN: diverged, not converged */
+    m = hk_max(m, hk_abs(v[q]));
+  }
   return m;
 }
 
-/* simplified Newton for z = c * (f(x + z) + f0w * f0), with M = I - cJ factored.
- * midpoint: c = h/2, f0w = 0; implicit Euler: c = h, f0w = 0; trapezoid: c = h/2, f0w = 1 */
+/* Newton converged: |delta| small. In the floating builds the test is on the state increment
+ * c*delta; in fixed point on delta itself (2 LSB), since c*delta underflows there. */
+static bool converged(const hk_integrator *it, hk_coef c, const hk_real *d, int n) {
+  hk_real m = maxabs(d, n);
+#if HK_ACC_IS_REAL
+  if (!hk_isfinite(m)) return false;
+  return hk_le(hk_abs(hk_coef_mul(c, m)), it->newton_tol);
+#else
+  (void)c;
+  return hk_le(m, it->newton_tol);
+#endif
+}
+
+/* Simplified Newton on the stage derivative K (not the increment z = cK: in fixed point z is
+ * a few LSB, K is O(1)):  K = f(x + cK) + [f0],  M = I - cJ factored.
+ * implicit Euler: c = h; implicit midpoint: c = h/2, x1 = x + 2cK; trapezoid: c = h/2, with
+ * f0 = f(x), x1 = x + cK (K = f0 + f1). */
 static unsigned newton1(hk_integrator *it, const hk_ode *ode, const hk_real *x, const hk_real *f0,
-                        bool with_f0, hk_real *z) {
+                        bool with_f0, hk_real *K) {
   int n = it->n;
   hk_real *y = it->tmp, *fy = it->k[1], *r = it->r;
-  for (int q = 0; q < n; q++) z[q] = HK_R(0);
+  for (int q = 0; q < n; q++) K[q] = with_f0 ? hk_add(f0[q], f0[q]) : f0[q]; /* explicit guess */
   for (int iter = 1; iter <= it->newton_max; iter++) {
-    for (int q = 0; q < n; q++) y[q] = hk_add(x[q], z[q]);
-    if (iter == 1)
-      for (int q = 0; q < n; q++) fy[q] = f0[q]; /* z = 0: f(x) is known */
-    else
-      ode->f(ode->ctx, y, fy);
+    for (int q = 0; q < n; q++) y[q] = hk_coef_madd(x[q], it->hg, K[q]);
+    ode->f(ode->ctx, y, fy);
     for (int q = 0; q < n; q++) {
       hk_real g = with_f0 ? hk_add(fy[q], f0[q]) : fy[q];
-      r[q] = hk_sub(hk_coef_mul(it->hg, g), z[q]);
+      r[q] = hk_sub(g, K[q]);
     }
     hk_lu_solve(it->lu, n, it->piv, r);
-    for (int q = 0; q < n; q++) z[q] = hk_add(z[q], r[q]);
+    for (int q = 0; q < n; q++) K[q] = hk_add(K[q], r[q]);
     it->last_iters = iter;
-    if (hk_le(maxabs(r, n), it->newton_tol)) return 0;
+    if (converged(it, it->hg, r, n)) return 0;
   }
   return HK_STEP_NEWTON_FAIL;
 }
 
+/* Radau IIA(3) on the stage derivatives K_i = f(x + h sum_j a_ij K_j); the 2n x 2n matrix has
+ * blocks delta_ij I - h a_ij J */
 static unsigned newton_radau(hk_integrator *it, const hk_ode *ode, const hk_real *x, const hk_real *f0) {
   int n = it->n, m = 2 * n;
-  hk_real *z = it->z, *r = it->r, *y = it->tmp, *f1 = it->k[1], *f2 = it->k[2];
-  for (int q = 0; q < m; q++) z[q] = HK_R(0);
+  hk_real *K = it->z, *r = it->r, *y = it->tmp, *fy = it->k[1];
+  for (int q = 0; q < n; q++) K[q] = f0[q], K[n + q] = f0[q];
   for (int iter = 1; iter <= it->newton_max; iter++) {
-    if (iter == 1) {
-      for (int q = 0; q < n; q++) f1[q] = f0[q], f2[q] = f0[q];
-    } else {
-      for (int q = 0; q < n; q++) y[q] = hk_add(x[q], z[q]);
-      ode->f(ode->ctx, y, f1);
-      for (int q = 0; q < n; q++) y[q] = hk_add(x[q], z[n + q]);
-      ode->f(ode->ctx, y, f2);
+    for (int i = 0; i < 2; i++) {
+      for (int q = 0; q < n; q++)
+        y[q] = hk_coef_madd(hk_coef_madd(x[q], it->ha[i][0], K[q]), it->ha[i][1], K[n + q]);
+      ode->f(ode->ctx, y, fy);
+      for (int q = 0; q < n; q++) r[i * n + q] = hk_sub(fy[q], K[i * n + q]);
     }
-    for (int i = 0; i < 2; i++)
-      for (int q = 0; q < n; q++) {
-        hk_real g = hk_coef_madd(hk_coef_mul(it->ha[i][0], f1[q]), it->ha[i][1], f2[q]);
-        r[i * n + q] = hk_sub(g, z[i * n + q]);
-      }
     hk_lu_solve(it->lu, m, it->piv, r);
-    for (int q = 0; q < m; q++) z[q] = hk_add(z[q], r[q]);
+    for (int q = 0; q < m; q++) K[q] = hk_add(K[q], r[q]);
     it->last_iters = iter;
-    if (hk_le(maxabs(r, m), it->newton_tol)) return 0;
+    if (converged(it, it->ha[1][0], r, m)) return 0;
   }
   return HK_STEP_NEWTON_FAIL;
+}
+
+/* X += c1*K1 (+ c2*K2): the update in the accumulator, exact in fixed point */
+static void add_stage(int n, hk_acc *X, hk_real *x, hk_coef c1, const hk_real *k1, hk_coef c2,
+                      const hk_real *k2) {
+  for (int q = 0; q < n; q++) {
+#if HK_ACC_IS_REAL
+    (void)X;
+    hk_acc a = x[q];
+#else
+    hk_acc a = X[q];
+#endif
+    a = hk_acc_madd(a, c1, k1[q]);
+    if (k2) a = hk_acc_madd(a, c2, k2[q]);
+#if HK_ACC_IS_REAL
+    x[q] = a;
+#else
+    X[q] = a;
+    x[q] = hk_acc_real(a);
+#endif
+  }
 }
 
 static unsigned step_rosenbrock(hk_integrator *it, const hk_ode *ode, hk_acc *X, hk_real *x) {
@@ -362,6 +380,21 @@ static unsigned step_rosenbrock(hk_integrator *it, const hk_ode *ode, hk_acc *X,
   finish(it, 2, n, X, x);
   return 0;
 }
+
+/* X += d (an increment in hk_real) */
+#if HK_ACC_IS_REAL
+static void add_inc(int n, hk_acc *X, hk_real *x, const hk_real *d) {
+  for (int q = 0; q < n; q++) {
+#if HK_ACC_IS_REAL
+    (void)X;
+    x[q] = x[q] + d[q];
+#else
+    X[q] = hk_acc_add(X[q], hk_acc_of(d[q]));
+    x[q] = hk_acc_real(X[q]);
+#endif
+  }
+}
+#endif
 
 static unsigned step_verlet(hk_integrator *it, const hk_ode *ode, hk_acc *X, hk_real *x) {
   int n = it->n;
@@ -417,19 +450,9 @@ unsigned hk_int_step(hk_integrator *it, const hk_ode *ode, hk_acc *X, hk_real *x
     ode->f(ode->ctx, x, f0);
     fl = prepare(it, ode, x, f0);
     if (fl) break;
-    if (it->method == HK_TRAPEZOID) {
-      /* z = h/2 (f(x) + f(x + z)) */
-      fl = newton1(it, ode, x, f0, true, z);
-      add_inc(n, X, x, z);
-    } else if (it->method == HK_IMPLICIT_EULER) {
-      fl = newton1(it, ode, x, f0, false, z);
-      add_inc(n, X, x, z);
-    } else {
-      /* w = h/2 f(x + w), x1 = x + 2w: the increment added twice keeps it exact in hk_acc */
-      fl = newton1(it, ode, x, f0, false, z);
-      add_inc(n, X, x, z);
-      add_inc(n, X, x, z);
-    }
+    /* trapezoid: x1 = x + (h/2) K with K = f0 + f1; Euler: x + hK; midpoint: x + 2 (h/2) K */
+    fl = newton1(it, ode, x, f0, it->method == HK_TRAPEZOID, z);
+    add_stage(n, X, x, it->hg, z, it->hg, it->method == HK_IMPLICIT_MIDPOINT ? z : NULL);
     break;
   }
   case HK_RADAU3: {
@@ -438,7 +461,8 @@ unsigned hk_int_step(hk_integrator *it, const hk_ode *ode, hk_acc *X, hk_real *x
     fl = prepare(it, ode, x, f0);
     if (fl) break;
     fl = newton_radau(it, ode, x, f0);
-    add_inc(n, X, x, it->z + n); /* stiffly accurate: x1 = x + z2 (14.206) */
+    /* stiffly accurate: x1 = x + h (a21 K1 + a22 K2) = the second stage point (14.206) */
+    add_stage(n, X, x, it->ha[1][0], it->z, it->ha[1][1], it->z + n);
     break;
   }
   case HK_ROSENBROCK2: fl = step_rosenbrock(it, ode, X, x); break;

@@ -20,13 +20,15 @@
  *   rk4                4         0          0         0        §14.4.4
  *   dopri5             7 (6 FSAL) 0         0         0        §14.7.1 Dormand-Prince 5(4), a76, b^7 corrected
  *   implicit_euler     1+K       1          LU(n)     K        §14.5.3 (14.125)
- *   trapezoid          2+K       1          LU(n)     K        §14.5.4 (14.130)
+ *   trapezoid          1+K       1          LU(n)     K        §14.5.4 (14.130)
  *   implicit_midpoint  1+K       1          LU(n)     K        §14.5.5 (14.134), Gauss order 2
- *   radau3             2+2K      1          LU(2n)    K        §14.5.8 Radau IIA order 3
+ *   radau3             1+2K      1          LU(2n)    K        §14.5.8 Radau IIA order 3
  *   rosenbrock2        2         1          LU(n)     2        §14.10 Wolfbrandt, L-stable, order 2
  *   verlet             3         0          0         0        Stormer-Verlet (velocity form), not in the seed
  * The Jacobian and LU columns drop to 1/jac_reuse per step with reuse. f evals include the one
- * at the step's start that Rosenbrock and the Newton methods need for differences.
+ * at the step's start (the Newton predictor and the base of finite differences). Implicit
+ * methods iterate on the stage derivatives K (x1 = x + h sum b_i K_i), not on the increments,
+ * so the fixed build keeps full resolution; a converged step may stop before K iterations.
  * Never allocates.
  */
 #ifndef HK_INTEGRATOR_H
