@@ -69,13 +69,11 @@ hk_real hk_sqrt(hk_real x) {
   uint64_t n = (uint64_t)x.v << HK_FIX_FRAC;
   uint64_t res = 0;
   uint64_t bit = (uint64_t)1 << 58; /* largest power of 4 not above 2^59 */
-  for (int i = 0; i < 30; i++) {    /* digit-by-digit, a fixed 30 rounds */
-    if (n >= res + bit) {
-      n -= res + bit;
-      res = (res >> 1) + bit;
-    } else {
-      res >>= 1;
-    }
+  for (int i = 0; i < 30; i++) {    /* digit-by-digit, a fixed 30 rounds, branch-free */
+    uint64_t t = res + bit;
+    uint64_t take = 0u - (uint64_t)(n >= t); /* all ones or zero */
+    n -= t & take;
+    res = (res >> 1) + (bit & take);
     bit >>= 2;
   }
   /* res = floor(sqrt(N)), n = N - res^2; round up iff N > (res + 1/2)^2 (never a tie) */
@@ -180,17 +178,17 @@ hk_real hk_atan2(hk_real y, hk_real x) {
   int64_t i = 0;
   for (int64_t j = 1; j <= 8; j++) i += (16 * ay >= (2 * j - 1) * ax);
   /* atan(t) = atan(i/8) + atan(u), u = (t - i/8) / (1 + t*i/8) = (8ay - i ax) / (8ax + i ay),
-   * |u| <= 1/16; numerator and denominator are exact (< 2^35) */
+   * |u| < 1/16; numerator and denominator are exact (den <= 2^35) */
   int64_t num = 8 * ay - i * ax;
   uint64_t den = (uint64_t)(8 * ax + i * ay);
-  uint64_t rem = hk__u64abs(num), quo = 0;
-  for (int b = 0; b < 62; b++) { /* |u| * 2^62 by restoring division, fixed 62 rounds */
-    rem <<= 1;                     /* rem < den < 2^36 */
-    quo <<= 1;
-    if (rem >= den) {
-      rem -= den;
-      quo |= 1u;
-    }
+  /* |u| * 2^62 = (16 |num|) * 2^58 / den by restoring division: 16 |num| < den, so 58 fixed,
+   * branch-free rounds give the 58 quotient bits (no 64-bit divide, constant time) */
+  uint64_t rem = hk__u64abs(num) << 4, quo = 0;
+  for (int b = 0; b < 58; b++) {
+    rem <<= 1; /* rem < 2 den <= 2^36 */
+    uint64_t take = 0u - (uint64_t)(rem >= den);
+    rem -= den & take;
+    quo = (quo << 1) | (take & 1u);
   }
   if (2 * rem >= den) quo++;
   int64_t u = num < 0 ? -(int64_t)quo : (int64_t)quo; /* Q.62, |u| <= 2^58 */
@@ -255,7 +253,8 @@ hk_real hk_sqrt(hk_real x) {
 hk_real hk_sin(hk_real x) { return sinf(x); }
 hk_real hk_cos(hk_real x) { return cosf(x); }
 hk_real hk_atan2(hk_real y, hk_real x) {
-  if (y == 0.0f) return x < 0.0f ? (float)3.14159265358979323846 : 0.0f; /* signed zeros */
+  /* y = +-0 (not x NaN): +0 or +pi, whatever the signs of the zeros */
+  if (y == 0.0f && x == x) return x < 0.0f ? (float)3.14159265358979323846 : 0.0f;
   return atan2f(y, x);
 }
 hk_real hk_exp(hk_real x) {
@@ -276,7 +275,8 @@ hk_real hk_sqrt(hk_real x) {
 hk_real hk_sin(hk_real x) { return sin(x); }
 hk_real hk_cos(hk_real x) { return cos(x); }
 hk_real hk_atan2(hk_real y, hk_real x) {
-  if (y == 0.0) return x < 0.0 ? 3.14159265358979323846 : 0.0; /* signed zeros */
+  /* y = +-0 (not x NaN): +0 or +pi, whatever the signs of the zeros */
+  if (y == 0.0 && x == x) return x < 0.0 ? 3.14159265358979323846 : 0.0;
   return atan2(y, x);
 }
 hk_real hk_exp(hk_real x) {

@@ -4,12 +4,35 @@
  * integer square root, range reduction and polynomials in 64-bit integer arithmetic, each with
  * a fixed amount of work (no data-dependent loops beyond a bound stated below).
  *
- * Maximum absolute error of the fixed build (Q15.16, in units of the last place, 1 LSB =
- * 2^-16), measured by tests/kernel/test_math.c over the sweeps it names against libm in double:
- *   (filled in from the measurement; see the table at the end of this comment)
+ * Maximum error measured by tests/kernel/test_math.c over the sweeps it names: the fixed build
+ * as absolute error in units of the last place (1 LSB = 2^-HK_FIX_FRAC, 2^-16 in Q15.16)
+ * against libm in double on the exact input value; float and double in ulps of the result:
+ *
+ *   function  sweep (fixed: Q15.16 values)                  Q15.16   Q7.24    float      double
+ *   hk_sqrt   [0, 32767]: all below 16, 2.1M more, squares   0.500    0.500    0.500 ulp  0.500 ulp
+ *   hk_sin    [-100, 100]; k*pi/2 +-1500 LSB; |x| <= 32767   0.500    0.500    0.561 ulp  0.516 ulp
+ *   hk_cos    (the same points)                             0.500    0.500    0.561 ulp  0.561 ulp
+ *   hk_atan2  ~950k points: log and linear grids in all     0.500    0.500    1.455 ulp  0.520 ulp
+ *             quadrants and on the axes, rays, random
+ *   hk_exp    every value in [-11.78, 10.40] (float and     0.500    0.500    0.502 ulp  0.506 ulp
+ *             double: [-11, 10.3]); saturation/0 edges
+ *
+ *   0.500 LSB means correctly rounded at every point tested (no result off by more than half an
+ *   LSB); the same holds in every HK_FIX_FRAC from 8 to 28 (sweeps scaled to the format's
+ *   range), and sin, cos and sqrt were also checked exhaustively over all 2^32 - 1 Q15.16
+ *   inputs. float: the C library (glibc 2.36) against libm in double; double: against long
+ *   double, in ulps of the result. test_math asserts 0.501 LSB (fixed), and for float/double a
+ *   bound a little above the measured value.
+ *
+ * Work per call in the fixed build is constant: sqrt 30 digit rounds; sin/cos a degree 13/14
+ * polynomial in Q.62; atan2 8 comparisons, a 58-round division and a degree 9 polynomial; exp a
+ * degree 12 polynomial. Products are 64x64 bits built from 32x32->64 multiplies (no __int128).
  *
  * Domain: hk_sqrt of a negative value returns 0 and counts hk_num_counters.domain;
- * hk_exp saturates (and counts) where the result leaves the range; hk_atan2(0, 0) is 0.
+ * hk_exp saturates (and counts) where the result leaves the range (float and double: the
+ * overflow to +inf is counted as a saturation, the +inf is returned); in fixed point a result
+ * below half an LSB is 0, not counted; hk_atan2(0, 0) is 0, and in float and double
+ * hk_atan2(-0, x) is +0 or +pi like (+0, x), keeping the result in (-pi, pi].
  * Never allocates.
  */
 #ifndef HK_MATH_H

@@ -11,6 +11,12 @@
  * connected signals must share scale and unit (checked at init).
  *
  * Models are time-invariant: a time-varying excitation enters as an input.
+ * For compile-time composition (hilkit compose) a model's header also defines
+ *   static inline void hk_<cname>_y(const hk_<cname> *p, const hk_real *x, const int32_t *d,
+ *                                   const hk_real *u, hk_real *y);      (when ny > 0)
+ *   static inline void hk_<cname>_dx(const hk_<cname> *p, const hk_real *x, const int32_t *d,
+ *                                    const hk_real *u, hk_real *dx);    (when nx > 0)
+ * with the class's outputs and derivs being thin wrappers around them.
  * Instance storage comes from the caller; its size is the compile-time constant `size`.
  * Nothing here allocates.
  */
@@ -69,6 +75,8 @@ typedef double (*hk_energy_fn)(const void *inst, const hk_real *x, const int32_t
 typedef struct hk_model_class {
   const char *name;           /**< e.g. "dc_motor" */
   const char *section;        /**< seed section and catalogue id, e.g. "§3.3 (E5)" */
+  const char *header;         /**< its header under models/, e.g. "motors/dc_motor.h" */
+  const char *cname;          /**< C stem: type hk_<cname>, inline hk_<cname>_y and hk_<cname>_dx */
   uint8_t nx, nu, ny, np, nd; /**< counts: states, inputs, outputs, parameters, discrete states */
   const hk_var *x, *u, *y, *p; /**< metadata tables (may be NULL when the count is 0) */
   const char *const *d_names;  /**< names of the discrete states (NULL when nd = 0) */

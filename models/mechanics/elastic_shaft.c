@@ -24,13 +24,11 @@ static hk_status init(void *inst, const double *p, hk_msg *msg) {
 }
 
 static void outputs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *y) {
-  (void)d;
-  y[0] = hk_elastic_shaft_torque(inst, x, u);
+  hk_elastic_shaft_y(inst, x, d, u, y);
 }
 
 static void derivs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *dx) {
-  (void)inst, (void)x, (void)d;
-  hk_elastic_shaft_derivs(u, dx);
+  hk_elastic_shaft_dx(inst, x, d, u, dx);
 }
 
 static void partials(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *fx,
@@ -53,6 +51,8 @@ static double energy(const void *inst, const hk_real *x, const int32_t *d) {
 const hk_model_class hk_elastic_shaft_class = {
     .name = "elastic_shaft",
     .section = "§3.5.2 (E7)",
+    .header = "mechanics/elastic_shaft.h",
+    .cname = "elastic_shaft",
     .nx = 1, .nu = 2, .ny = 1, .np = 2, .nd = 0,
     .x = xs, .u = us, .y = ys, .p = ps,
     .feedthrough = feed,

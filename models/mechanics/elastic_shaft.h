@@ -28,4 +28,16 @@ static inline hk_real hk_elastic_shaft_torque(const hk_elastic_shaft *p, const h
 /** Derivative of the deflection. */
 static inline void hk_elastic_shaft_derivs(const hk_real *u, hk_real *dx) { dx[0] = hk_sub(u[0], u[1]); }
 
+
+/** Outputs, uniform signature (hilkit compose). */
+static inline void hk_elastic_shaft_y(const hk_elastic_shaft *p, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *y) {
+  (void)p, (void)x, (void)d, (void)u;
+  y[0] = hk_elastic_shaft_torque(p, x, u);
+}
+/** Derivatives, uniform signature (hilkit compose). */
+static inline void hk_elastic_shaft_dx(const hk_elastic_shaft *p, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *dx) {
+  (void)p, (void)x, (void)d, (void)u;
+  hk_elastic_shaft_derivs(u, dx);
+}
+
 #endif

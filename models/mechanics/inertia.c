@@ -20,13 +20,11 @@ static hk_status init(void *inst, const double *p, hk_msg *msg) {
 }
 
 static void outputs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *y) {
-  (void)inst, (void)d, (void)u;
-  y[0] = x[0];
+  hk_inertia_y(inst, x, d, u, y);
 }
 
 static void derivs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *dx) {
-  (void)d;
-  hk_inertia_derivs(inst, x, u, dx);
+  hk_inertia_dx(inst, x, d, u, dx);
 }
 
 static void partials(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *fx,
@@ -49,6 +47,8 @@ static double energy(const void *inst, const hk_real *x, const int32_t *d) {
 const hk_model_class hk_inertia_class = {
     .name = "inertia",
     .section = "§3.2.2 (E1)",
+    .header = "mechanics/inertia.h",
+    .cname = "inertia",
     .nx = 1, .nu = 1, .ny = 1, .np = 2, .nd = 0,
     .x = xs, .u = us, .y = ys, .p = ps,
     .size = sizeof(hk_inertia),

@@ -22,4 +22,16 @@ static inline void hk_inertia_derivs(const hk_inertia *p, const hk_real *x, cons
   dx[0] = hk_sub(hk_mul(p->inv_j, u[0]), hk_mul(p->b_j, x[0]));
 }
 
+
+/** Outputs, uniform signature (hilkit compose). */
+static inline void hk_inertia_y(const hk_inertia *p, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *y) {
+  (void)p, (void)x, (void)d, (void)u;
+  y[0] = x[0];
+}
+/** Derivatives, uniform signature (hilkit compose). */
+static inline void hk_inertia_dx(const hk_inertia *p, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *dx) {
+  (void)p, (void)x, (void)d, (void)u;
+  hk_inertia_derivs(p, x, u, dx);
+}
+
 #endif

@@ -30,14 +30,11 @@ static hk_status init(void *inst, const double *p, hk_msg *msg) {
 }
 
 static void outputs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *y) {
-  (void)inst, (void)d, (void)u;
-  y[0] = x[0];
-  y[1] = x[1];
+  hk_msd_y(inst, x, d, u, y);
 }
 
 static void derivs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *dx) {
-  (void)d;
-  hk_msd_derivs(inst, x, u, dx);
+  hk_msd_dx(inst, x, d, u, dx);
 }
 
 static void partials(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *fx,
@@ -61,6 +58,8 @@ static double energy(const void *inst, const hk_real *x, const int32_t *d) {
 const hk_model_class hk_msd_class = {
     .name = "mass_spring_damper",
     .section = "§2.3.4",
+    .header = "mechanics/mass_spring_damper.h",
+    .cname = "msd",
     .nx = 2, .nu = 1, .ny = 2, .np = 3, .nd = 0,
     .x = xs, .u = us, .y = ys, .p = ps,
     .size = sizeof(hk_msd),

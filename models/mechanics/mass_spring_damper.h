@@ -25,4 +25,17 @@ static inline void hk_msd_derivs(const hk_msd *p, const hk_real *x, const hk_rea
   dx[1] = hk_sub(hk_sub(hk_mul(p->inv_m, u[0]), hk_mul(p->k_m, x[0])), hk_mul(p->c_m, x[1]));
 }
 
+
+/** Outputs, uniform signature (hilkit compose). */
+static inline void hk_msd_y(const hk_msd *p, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *y) {
+  (void)p, (void)x, (void)d, (void)u;
+  y[0] = x[0];
+  y[1] = x[1];
+}
+/** Derivatives, uniform signature (hilkit compose). */
+static inline void hk_msd_dx(const hk_msd *p, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *dx) {
+  (void)p, (void)x, (void)d, (void)u;
+  hk_msd_derivs(p, x, u, dx);
+}
+
 #endif

@@ -38,14 +38,11 @@ static hk_status init(void *inst, const double *p, hk_msg *msg) {
 }
 
 static void outputs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *y) {
-  (void)inst, (void)d, (void)u;
-  y[0] = x[0];
-  y[1] = x[1];
+  hk_dc_motor_y(inst, x, d, u, y);
 }
 
 static void derivs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *dx) {
-  (void)d;
-  hk_dc_motor_derivs(inst, x, u, dx);
+  hk_dc_motor_dx(inst, x, d, u, dx);
 }
 
 static void partials(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *fx,
@@ -70,6 +67,8 @@ static double energy(const void *inst, const hk_real *x, const int32_t *d) {
 const hk_model_class hk_dc_motor_class = {
     .name = "dc_motor",
     .section = "§3.3 (E5)",
+    .header = "motors/dc_motor.h",
+    .cname = "dc_motor",
     .nx = 2, .nu = 2, .ny = 2, .np = 5, .nd = 0,
     .x = xs, .u = us, .y = ys, .p = ps,
     .size = sizeof(hk_dc_motor),

@@ -28,4 +28,17 @@ static inline void hk_dc_motor_derivs(const hk_dc_motor *p, const hk_real *x, co
   dx[1] = hk_sub(hk_sub(hk_mul(p->k_j, x[0]), hk_mul(p->b_j, x[1])), hk_mul(p->inv_j, u[1]));
 }
 
+
+/** Outputs, uniform signature (hilkit compose). */
+static inline void hk_dc_motor_y(const hk_dc_motor *p, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *y) {
+  (void)p, (void)x, (void)d, (void)u;
+  y[0] = x[0];
+  y[1] = x[1];
+}
+/** Derivatives, uniform signature (hilkit compose). */
+static inline void hk_dc_motor_dx(const hk_dc_motor *p, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *dx) {
+  (void)p, (void)x, (void)d, (void)u;
+  hk_dc_motor_derivs(p, x, u, dx);
+}
+
 #endif

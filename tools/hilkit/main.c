@@ -2,6 +2,7 @@
  *
  *   hilkit run PLANT [--method M] [--h SECONDS] [--t SECONDS] [--every N] [--out FILE]
  *   hilkit list
+ *   hilkit compose PLANT [--name NAME] [--out FILE]
  *   hilkit --help
  *
  * CSV: a header line "t,<state names>,<output names>" then one row every N steps, values in
@@ -12,6 +13,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "compose.h"
 #include "hk_plant.h"
 #include "plants/plants.h"
 
@@ -24,6 +26,8 @@ static void usage(FILE *f) {
           "usage:\n"
           "  hilkit run PLANT [options]   run a built-in plant, write CSV\n"
           "  hilkit list                  list the built-in plants and methods\n"
+          "  hilkit compose PLANT         write the plant's compile-time composed step (C header)\n"
+          "                               [--name NAME] [--out FILE]\n"
           "  hilkit --help                this text\n"
           "\n"
           "run options:\n"
@@ -169,6 +173,43 @@ static int cmd_run(int argc, char **argv) {
   return rc;
 }
 
+static int cmd_compose(int argc, char **argv) {
+  if (argc < 1 || !hk_plant_find(argv[0])) {
+    fprintf(stderr, "hilkit compose: name a plant (hilkit list shows them)\n");
+    return 2;
+  }
+  const hk_plant *p = hk_plant_find(argv[0]);
+  const char *name = p->name, *out = NULL;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    if (!strcmp(argv[i], "--name"))
+      name = argv[i + 1];
+    else if (!strcmp(argv[i], "--out"))
+      out = argv[i + 1];
+    else {
+      fprintf(stderr, "hilkit compose: unknown option %s\n", argv[i]);
+      return 2;
+    }
+  }
+  if (argc % 2 == 0) {
+    fprintf(stderr, "hilkit compose: option %s needs a value\n", argv[argc - 1]);
+    return 2;
+  }
+  hk_status st = hk_plant_setup(p, &sys, p->method, p->h, NULL, HK_GUARD_STOP);
+  if (st != HK_OK) {
+    fprintf(stderr, "hilkit compose: %s: %s\n", hk_status_name(st), sys.msg.text);
+    return 1;
+  }
+  FILE *f = out ? fopen(out, "w") : stdout;
+  if (!f) {
+    fprintf(stderr, "hilkit compose: cannot write %s: %s\n", out, strerror(errno));
+    return 1;
+  }
+  int rc = hk_compose_write(f, &sys, p->name, name);
+  if (out) fclose(f);
+  if (rc) fprintf(stderr, "hilkit compose: a model of %s has no header/cname, or has discrete updates or projections, which composition does not cover\n", p->name);
+  return rc ? 1 : 0;
+}
+
 int main(int argc, char **argv) {
   if (argc < 2 || !strcmp(argv[1], "--help") || !strcmp(argv[1], "-h") || !strcmp(argv[1], "help")) {
     usage(argc < 2 ? stderr : stdout);
@@ -176,6 +217,7 @@ int main(int argc, char **argv) {
   }
   if (!strcmp(argv[1], "run")) return cmd_run(argc - 2, argv + 2);
   if (!strcmp(argv[1], "list")) return cmd_list();
+  if (!strcmp(argv[1], "compose")) return cmd_compose(argc - 2, argv + 2);
   fprintf(stderr, "hilkit: unknown command '%s' (hilkit --help)\n", argv[1]);
   return 2;
 }

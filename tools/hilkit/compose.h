@@ -1,0 +1,15 @@
+/* compose.h - write a compile-time composed plant: C that calls the models directly. */
+#ifndef HK_COMPOSE_H
+#define HK_COMPOSE_H
+
+#include <stdio.h>
+
+#include "hk_system.h"
+
+/** Write a header defining NAME (the models' coefficients, inputs, constants), NAME_from_system,
+ *  NAME_f (the right-hand side with the models wired in the system's evaluation order),
+ *  NAME_ode and NAME_rk4. plant names the source in the banner. Returns 0, or -1 when a model
+ *  class lacks the header/cname that composition needs. */
+int hk_compose_write(FILE *f, const hk_system *s, const char *plant, const char *name);
+
+#endif
