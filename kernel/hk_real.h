@@ -80,19 +80,22 @@ typedef struct hk_coef {
 #define HK_FIX_ONE ((int32_t)1 << HK_FIX_FRAC)
 #define HK_FIX_MAX INT32_MAX
 #define HK_FIX_MIN (-INT32_MAX)
-/* constant-expression conversion of a literal: round to nearest, saturate */
+/* constant-expression conversion of a literal: round to nearest (ties away from zero, without
+ * the double rounding of "+ 0.5"), saturate to +-INT32_MAX */
+#define HK_FIX_S_(x) ((x) * (double)HK_FIX_ONE)
 #define HK_FIX_RAW(x)                                                                       \
-  ((x) * (double)HK_FIX_ONE >= 2147483646.5                                                 \
+  (HK_FIX_S_(x) >= 2147483647.5                                                             \
        ? INT32_MAX                                                                          \
-       : (x) * (double)HK_FIX_ONE <= -2147483646.5                                          \
+       : HK_FIX_S_(x) <= -2147483647.5                                                      \
              ? -INT32_MAX                                                                   \
-             : (x) >= 0 ? (int32_t)((x) * (double)HK_FIX_ONE + 0.5)                         \
-                        : (int32_t)((x) * (double)HK_FIX_ONE - 0.5))
+             : HK_FIX_S_(x) >= 0                                                            \
+                   ? (int32_t)HK_FIX_S_(x) + (HK_FIX_S_(x) - (int32_t)HK_FIX_S_(x) >= 0.5)  \
+                   : (int32_t)HK_FIX_S_(x) - ((int32_t)HK_FIX_S_(x) - HK_FIX_S_(x) >= 0.5))
 /** A literal as hk_real (an expression). */
 #define HK_R(x) ((hk_real){HK_FIX_RAW(x)})
 /** A literal as an initializer of an hk_real object. */
 #define HK_RINIT(x) {HK_FIX_RAW(x)}
-/** The smallest positive value. */
+/** The resolution at 1.0 (one LSB here; machine epsilon in the floating builds). */
 #define HK_EPS ((hk_real){1})
 /** The largest value. */
 #define HK_REAL_MAX ((hk_real){INT32_MAX})
@@ -108,7 +111,7 @@ static inline int32_t hk__sat(int64_t v) {
   }
   return (int32_t)v;
 }
-/* v / 2^s rounded to nearest, ties away from zero; |v| < 2^63 */
+/* v / 2^s rounded to nearest, ties away from zero; |v| <= INT64_MAX - 2^(s-1) */
 static inline int64_t hk__rsh(int64_t v, int s) {
   int64_t half = (int64_t)1 << (s - 1);
   return v >= 0 ? (v + half) >> s : -((-v + half) >> s);
@@ -158,6 +161,15 @@ static inline hk_real hk_muli(hk_real a, int32_t n) { return (hk_real){hk__sat((
 static inline hk_real hk_from_int(int32_t n) { return (hk_real){hk__sat((int64_t)n * HK_FIX_ONE)}; }
 /* truncates toward zero */
 static inline int32_t hk_to_int(hk_real a) { return a.v / HK_FIX_ONE; }
+/* round a double (|s| < 2^62) to the nearest integer, ties away from zero, no double rounding */
+static inline int64_t hk__round(double s) {
+  if (s >= 0) {
+    int64_t t = (int64_t)s;
+    return t + (s - (double)t >= 0.5);
+  }
+  int64_t t = (int64_t)s;
+  return t - ((double)t - s >= 0.5);
+}
 /* run-time conversion from double: rounds, saturates and counts; NaN gives 0 and counts */
 static inline hk_real hk_from_double(double d) {
   if (d != d) {
@@ -165,37 +177,46 @@ static inline hk_real hk_from_double(double d) {
     return (hk_real){0};
   }
   double s = d * (double)HK_FIX_ONE;
-  if (s >= 2147483646.5) return hk_num_counters.saturations++, (hk_real){INT32_MAX};
-  if (s <= -2147483646.5) return hk_num_counters.saturations++, (hk_real){-INT32_MAX};
-  return (hk_real){s >= 0 ? (int32_t)(s + 0.5) : (int32_t)(s - 0.5)};
+  if (s >= 2147483647.5) return hk_num_counters.saturations++, (hk_real){INT32_MAX};
+  if (s <= -2147483647.5) return hk_num_counters.saturations++, (hk_real){-INT32_MAX};
+  return (hk_real){(int32_t)hk__round(s)};
 }
 static inline double hk_to_double(hk_real a) { return (double)a.v / (double)HK_FIX_ONE; }
 
 /* ---- accumulator and step-scaled coefficients ---- */
 #define HK_ACC_IS_REAL 0
+/* accumulators saturate (and count) at +-2^62: far beyond any state's view, never overflowing */
+#define HK_ACC_LIM ((int64_t)1 << 62)
+static inline int64_t hk__acc_sat(int64_t v) {
+  if (v > HK_ACC_LIM) return hk_num_counters.saturations++, HK_ACC_LIM;
+  if (v < -HK_ACC_LIM) return hk_num_counters.saturations++, -HK_ACC_LIM;
+  return v;
+}
 static inline hk_acc hk_acc_of(hk_real x) {
   return (hk_acc){(int64_t)x.v * ((int64_t)1 << (32 - HK_FIX_FRAC))};
 }
 static inline hk_real hk_acc_real(hk_acc a) { return (hk_real){hk__sat(hk__rsh(a.v, 32 - HK_FIX_FRAC))}; }
-/* a + c*k, c a step-scaled coefficient */
+/* a + c*k, c a step-scaled coefficient (|c.v| < 2^32, so c.v * k.v < 2^63) */
 static inline hk_acc hk_acc_madd(hk_acc a, hk_coef c, hk_real k) {
-  return (hk_acc){a.v + hk__rsh(c.v * k.v, HK_FIX_FRAC)};
+  return (hk_acc){hk__acc_sat(a.v + hk__rsh(c.v * k.v, HK_FIX_FRAC))};
 }
-static inline hk_acc hk_acc_add(hk_acc a, hk_acc b) { return (hk_acc){a.v + b.v}; }
-static inline hk_acc hk_acc_sub(hk_acc a, hk_acc b) { return (hk_acc){a.v - b.v}; }
+static inline hk_acc hk_acc_add(hk_acc a, hk_acc b) { return (hk_acc){hk__acc_sat(a.v + b.v)}; }
+static inline hk_acc hk_acc_sub(hk_acc a, hk_acc b) { return (hk_acc){hk__acc_sat(a.v - b.v)}; }
 static inline double hk_acc_to_double(hk_acc a) { return (double)a.v / 4294967296.0; }
 static inline hk_acc hk_acc_from_double(double d) {
+  if (d != d) return hk_num_counters.domain++, (hk_acc){0};
   double s = d * 4294967296.0;
-  if (s >= 9.2e18) return hk_num_counters.saturations++, (hk_acc){INT64_MAX / 2};
-  if (s <= -9.2e18) return hk_num_counters.saturations++, (hk_acc){-INT64_MAX / 2};
-  return (hk_acc){s >= 0 ? (int64_t)(s + 0.5) : (int64_t)(s - 0.5)};
+  if (s >= 4611686018427387904.0) return hk_num_counters.saturations++, (hk_acc){HK_ACC_LIM};
+  if (s <= -4611686018427387904.0) return hk_num_counters.saturations++, (hk_acc){-HK_ACC_LIM};
+  return (hk_acc){hk__round(s)};
 }
 /* step-scaled coefficient from double; |d| < 1, else saturates and counts */
 static inline hk_coef hk_coef_of(double d) {
+  if (d != d) return hk_num_counters.domain++, (hk_coef){0};
   double s = d * 4294967296.0;
   if (s >= 4294967295.0) return hk_num_counters.saturations++, (hk_coef){4294967295};
   if (s <= -4294967295.0) return hk_num_counters.saturations++, (hk_coef){-4294967295};
-  return (hk_coef){s >= 0 ? (int64_t)(s + 0.5) : (int64_t)(s - 0.5)};
+  return (hk_coef){hk__round(s)};
 }
 /* c*k as hk_real */
 static inline hk_real hk_coef_mul(hk_coef c, hk_real k) { return (hk_real){hk__sat(hk__rsh(c.v * k.v, 32))}; }
@@ -256,7 +277,10 @@ static inline bool hk_eq(hk_real a, hk_real b) { return a == b; }
 static inline bool hk_isfinite(hk_real a) { return a - a == 0; }
 static inline hk_real hk_muli(hk_real a, int32_t n) { return a * (hk_real)n; }
 static inline hk_real hk_from_int(int32_t n) { return (hk_real)n; }
-static inline int32_t hk_to_int(hk_real a) { return (int32_t)a; }
+/* truncates toward zero; NaN gives 0, out of range saturates */
+static inline int32_t hk_to_int(hk_real a) {
+  return a != a ? 0 : a >= (hk_real)2147483647.0 ? INT32_MAX : a <= (hk_real)-2147483647.0 ? -INT32_MAX : (int32_t)a;
+}
 static inline hk_real hk_from_double(double d) { return (hk_real)d; }
 static inline double hk_to_double(hk_real a) { return (double)a; }
 
