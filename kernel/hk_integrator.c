@@ -51,6 +51,7 @@ typedef struct erk_tab {
 static const erk_tab tab_euler = {1, {{0}}, {1}};
 static const erk_tab tab_heun = {2, {{0}, {1}}, {0.5, 0.5}};
 static const erk_tab tab_midpoint = {2, {{0}, {0.5}}, {0, 1}};
+/* hk_rk4_inline uses hb[0] = h/6 with the weights 1, 2, 2, 1 */
 static const erk_tab tab_rk4 = {4, {{0}, {0.5}, {0, 0.5}, {0, 0, 1}}, {1.0 / 6, 1.0 / 3, 1.0 / 3, 1.0 / 6}};
 
 static hk_real newton_tol(void) {

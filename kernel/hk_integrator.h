@@ -156,30 +156,32 @@ static inline void hk_int_inputs_changed(hk_integrator *it) { it->fsal_valid = f
 /* ---- inline RK4, shared by the run-time system and compile-time composed plants ---------- */
 
 /** One classic RK4 step of n states with the step-scaled coefficients of an integrator set up
- *  for HK_RK4 (ha[1][0] = h/2, ha[3][2] = h, hb = h/6, h/3, h/3, h/6). Inlined into a composed
- *  plant's step with its derivative function, this is the whole cost of modularity. */
+ *  for HK_RK4 (ha[1][0] = h/2, ha[3][2] = h, hb[0] = h/6), stages in the rows k[0..3],
+ *  stage point in y. Final sum x + (h/6)(k1 + 2(k2 + k3) + k4). Inlined into a composed
+ *  plant's step with its derivative function and with k and y on the caller's stack (so the
+ *  compiler knows they alias nothing), this is the whole cost of modularity. (Rows of
+ *  HK_MAX_STATES rather than a packed 4n array: gcc's SLP vectoriser then makes no 16-byte
+ *  loads across scalar stores, whose store-forwarding stalls cost 1.7x in time.) */
 static inline void hk_rk4_inline(const hk_integrator *it, hk_rhs_fn f, void *ctx, int n, hk_acc *X,
                                  hk_real *x, hk_real (*k)[HK_MAX_STATES], hk_real *y) {
-  const hk_coef h2 = it->ha[1][0], h1 = it->ha[3][2];
-  const hk_coef b1 = it->hb[0], b2 = it->hb[1];
-  f(ctx, x, k[0]);
-  for (int q = 0; q < n; q++) y[q] = hk_coef_madd(x[q], h2, k[0][q]);
-  f(ctx, y, k[1]);
-  for (int q = 0; q < n; q++) y[q] = hk_coef_madd(x[q], h2, k[1][q]);
-  f(ctx, y, k[2]);
-  for (int q = 0; q < n; q++) y[q] = hk_coef_madd(x[q], h1, k[2][q]);
-  f(ctx, y, k[3]);
+  const hk_coef h2 = it->ha[1][0], h1 = it->ha[3][2], b = it->hb[0];
+  hk_real *k1 = k[0], *k2 = k[1], *k3 = k[2], *k4 = k[3];
+  f(ctx, x, k1);
+  for (int q = 0; q < n; q++) y[q] = hk_coef_madd(x[q], h2, k1[q]);
+  f(ctx, y, k2);
+  for (int q = 0; q < n; q++) y[q] = hk_coef_madd(x[q], h2, k2[q]);
+  f(ctx, y, k3);
+  for (int q = 0; q < n; q++) y[q] = hk_coef_madd(x[q], h1, k3[q]);
+  f(ctx, y, k4);
   for (int q = 0; q < n; q++) {
 #if HK_ACC_IS_REAL
     (void)X;
-    x[q] = x[q] + b1 * k[0][q] + b2 * k[1][q] + b2 * k[2][q] + b1 * k[3][q];
+    x[q] = x[q] + b * (k1[q] + HK_R(2) * (k2[q] + k3[q]) + k4[q]);
 #else
-    hk_acc a = hk_acc_madd(X[q], b1, k[0][q]);
-    a = hk_acc_madd(a, b2, k[1][q]);
-    a = hk_acc_madd(a, b2, k[2][q]);
-    a = hk_acc_madd(a, b1, k[3][q]);
-    X[q] = a;
-    x[q] = hk_acc_real(a);
+    /* the weighted sum is exact in 64 bits; |b| < 1/6 keeps b*s below 2^63 */
+    int64_t s = (int64_t)k1[q].v + 2 * ((int64_t)k2[q].v + k3[q].v) + k4[q].v;
+    X[q].v = hk__acc_sat(X[q].v + hk__rsh(b.v * s, HK_FIX_FRAC));
+    x[q] = hk_acc_real(X[q]);
 #endif
   }
 }

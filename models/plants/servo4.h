@@ -45,7 +45,8 @@ static inline void hk_servo4_f(void *ctx, const hk_real *x, hk_real *dx) {
 
 /** One composed RK4 step (integrator set up for HK_RK4 with n = 4). */
 static inline void hk_servo4_rk4(hk_servo4 *p, hk_integrator *it, hk_acc *X, hk_real *x) {
-  hk_rk4_inline(it, hk_servo4_f, p, 4, X, x, it->k, it->tmp);
+  hk_real k[4][HK_MAX_STATES], y[HK_MAX_STATES];
+  hk_rk4_inline(it, hk_servo4_f, p, 4, X, x, k, y);
 }
 
 #endif

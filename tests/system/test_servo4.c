@@ -108,11 +108,11 @@ static uint64_t fnv1a(const void *p, size_t n) {
 }
 
 #if HK_SCALAR == HK_SCALAR_DOUBLE
-#define HASH_REF 0x0e2f8b91eff429e3ull
+#define HASH_REF 0x3aff0def8806a475ull
 #elif HK_SCALAR == HK_SCALAR_FLOAT
-#define HASH_REF 0xbcef4e5ca7424fd3ull
+#define HASH_REF 0x13a6625e2a0ffcd1ull
 #elif HK_FIX_FRAC == 16
-#define HASH_REF 0x33e0b6e2c6982b2cull
+#define HASH_REF 0x9263a7ccfbe30fc5ull
 #else
 #define HASH_REF 0x0ull /* no committed reference for this fraction width */
 #endif

@@ -99,6 +99,7 @@ int hk_compose_write(FILE *f, const hk_system *s, const char *plant, const char 
   fprintf(f, "  hk_ode o = {c, %s_NX, %s_f, NULL, %s_kind};\n  return o;\n}\n\n", name, name, name);
   fprintf(f, "/** One RK4 step, everything inlined (integrator set up for HK_RK4, n = %d). */\n", s->nx);
   fprintf(f, "static inline void %s_rk4(%s *c, hk_integrator *it, hk_acc *X, hk_real *x) {\n", name, name);
-  fprintf(f, "  hk_rk4_inline(it, %s_f, c, %s_NX, X, x, it->k, it->tmp);\n}\n\n#endif\n", name, name);
+  fprintf(f, "  hk_real k[4][HK_MAX_STATES], y[HK_MAX_STATES];\n");
+  fprintf(f, "  hk_rk4_inline(it, %s_f, c, %s_NX, X, x, k, y);\n}\n\n#endif\n", name, name);
   return 0;
 }

@@ -1,0 +1,13 @@
+# hk_bench: cost of one servo4 step in the kernel's forms against a hand-written C step.
+# Built in every scalar build (the hand-written reference only where the scalar is floating).
+add_executable(hk_bench bench.c composed.c handwritten.c)
+target_link_libraries(hk_bench PRIVATE hk_models hk_kernel hk_options)
+if(CMAKE_BUILD_TYPE)
+  string(TOUPPER "${CMAKE_BUILD_TYPE}" HK_BENCH_BT)
+  set(HK_BENCH_CFLAGS "${CMAKE_C_FLAGS} ${CMAKE_C_FLAGS_${HK_BENCH_BT}}")
+else()
+  set(HK_BENCH_CFLAGS "${CMAKE_C_FLAGS}")
+endif()
+string(STRIP "${HK_BENCH_CFLAGS}" HK_BENCH_CFLAGS)
+target_compile_definitions(hk_bench PRIVATE "HK_BENCH_BUILD_TYPE=\"${CMAKE_BUILD_TYPE}\""
+  "HK_BENCH_CFLAGS=\"${HK_BENCH_CFLAGS}\"")
