@@ -272,6 +272,13 @@ static unsigned prepare(hk_integrator *it, const hk_ode *ode, const hk_real *x, 
     return 0;
   }
   jacobian(it, ode, x, f0);
+  hk_real rs = HK_R(0);
+  for (int i = 0; i < it->n; i++) {
+    hk_real r = HK_R(0);
+    for (int j = 0; j < it->n; j++) r = hk_add(r, hk_abs(it->jac[i * it->n + j]));
+    rs = hk_max(rs, r);
+  }
+  it->jac_rowsum = rs;
   unsigned fl = it->method == HK_RADAU3 ? factor_radau(it) : factor_simple(it, it->hg);
   it->jac_valid = fl == 0;
   it->jac_age = 1;
@@ -295,8 +302,10 @@ static bool converged(const hk_integrator *it, hk_coef c, const hk_real *d, int 
   if (!hk_isfinite(m)) return false;
   return hk_le(hk_abs(hk_coef_mul(c, m)), it->newton_tol);
 #else
+  /* the stage point x + cK is rounded to 1 LSB and f multiplies that by up to the largest
+   * row sum of |J|: corrections below that floor are noise, not divergence */
   (void)c;
-  return hk_le(m, it->newton_tol);
+  return hk_le(m, hk_add(it->newton_tol, hk_mul(it->jac_rowsum, HK_EPS)));
 #endif
 }
 
@@ -437,7 +446,7 @@ unsigned hk_int_step(hk_integrator *it, const hk_ode *ode, hk_acc *X, hk_real *x
       hk_real s = HK_R(0);
       for (int j = 0; j < 7; j++)
         if (coef_nz(it->he[j])) s = hk_coef_madd(s, it->he[j], it->k[j][q]);
-      e = hk_max(e, hk_abs(s));
+      e = hk_isfinite(s) ? hk_max(e, hk_abs(s)) : HK_REAL_MAX; /* NaN is no small error */
     }
     it->err_est = e;
     finish(it, 7, n, X, x);

@@ -119,6 +119,7 @@ typedef struct hk_integrator {
   hk_coef ha[7][7], hb[7], he[7]; /* step-scaled tableau h*a, h*b, h*(b - b^) */
   hk_coef hg;                     /* h*gamma (Rosenbrock) or the Newton scale */
   hk_real newton_tol;
+  hk_real jac_rowsum; /* largest row sum of |J| (the fixed build's Newton noise floor) */
   int jac_age;
   bool jac_valid, fsal_valid;
   /* status */

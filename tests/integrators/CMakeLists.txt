@@ -1,0 +1,21 @@
+# Integrator tests: Egeland & Gravdahl ch. 14, oracles from /work/shared/docs/integrators-ch14.md
+# (§3 stability functions, §4.5-4.6 pneumatic spring, §8 numbered facts). Each test states the
+# scalar builds it runs in; double is the main target, float and fixed run what their range and
+# resolution allow (see each file's header comment).
+
+# convergence order of every method (double); coarse accuracy and first-order slopes (float, fixed)
+hk_add_test(test_order SOURCES test_order.c BUILDS double float fixed)
+
+# R(z) of every method at real and complex z, stability limits, L- and A-stability (h = 1, |z| to 1e6)
+hk_add_test(test_stability SOURCES test_stability.c BUILDS double)
+
+# energy of implicit midpoint, Stormer-Verlet, per-step energy ratios; Robertson (double part)
+hk_add_test(test_invariants SOURCES test_invariants.c BUILDS double float fixed)
+
+# pneumatic spring case studies §14.4.5, §14.5.9 (needs pow and 1e-3 J on 7000 J)
+hk_add_test(test_pneumatic SOURCES test_pneumatic.c BUILDS double)
+
+# no heap inside hk_int_step; defines malloc/calloc/realloc/free, which ASan replaces
+if(NOT HK_SANITIZE)
+  hk_add_test(test_noheap SOURCES test_noheap.c BUILDS double float fixed)
+endif()
