@@ -39,6 +39,10 @@
 /** Largest instance of any model (the staging buffer of a parameter change). */
 #define HK_MAX_INST_BYTES 512
 #endif
+#ifndef HK_ARENA_BYTES
+/** Instance storage a system keeps for models added without storage of their own. */
+#define HK_ARENA_BYTES 2048
+#endif
 #ifndef HK_MAX_NAME
 /** Longest dotted name, e.g. "motor.i_a", including the terminator. */
 #define HK_MAX_NAME 48

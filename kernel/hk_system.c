@@ -122,7 +122,15 @@ hk_status hk_sys_add(hk_system *s, const hk_model_class *cls, const char *name, 
       s->nsig + cls->ny > HK_MAX_SIGNALS || s->nin + cls->nu > HK_MAX_INPUTS ||
       s->np + cls->np > HK_MAX_PARAMS)
     FAIL(HK_ENOSPACE, "model %s: the system's capacity (hk_config.h) is exhausted", name);
-  if (storage == NULL || storage_size < cls->size || cls->size > HK_MAX_INST_BYTES)
+  if (storage == NULL) {
+    size_t a = alignof(max_align_t), off = (s->arena_used + a - 1) / a * a;
+    if (off + cls->size > HK_ARENA_BYTES)
+      FAIL(HK_ENOSPACE, "model %s: the system's arena (HK_ARENA_BYTES = %d) is full", name, HK_ARENA_BYTES);
+    storage = s->arena + off;
+    storage_size = cls->size;
+    s->arena_used = off + cls->size;
+  }
+  if (storage_size < cls->size || cls->size > HK_MAX_INST_BYTES)
     FAIL(HK_EINVAL, "model %s: storage of %zu bytes, the class needs %zu (at most %d)", name, storage_size,
          cls->size, HK_MAX_INST_BYTES);
   double *pp = s->p + s->np;

@@ -104,6 +104,9 @@ typedef struct hk_system {
   int stage_pidx;
   double stage_pval;
   hk_sys_status st;
+  /* instance storage for models added with storage NULL */
+  alignas(max_align_t) unsigned char arena[HK_ARENA_BYTES];
+  size_t arena_used;
   /* chain-rule Jacobian workspace */
   hk_real dy[HK_MAX_SIGNALS][HK_MAX_STATES];
   hk_real pfx[HK_MAX_STATES * HK_MAX_STATES], pfu[HK_MAX_STATES * HK_MODEL_MAX_INPUTS];
@@ -116,8 +119,9 @@ typedef struct hk_system {
 /** Empty the system. */
 void hk_sys_clear(hk_system *s);
 
-/** Add an instance of cls named name on caller storage; p[np] in SI, NULL for nominal values.
- *  Refuses bad parameters with a message naming "name.param" and its range. */
+/** Add an instance of cls named name on caller storage (or, with storage NULL, on the
+ *  system's own arena of HK_ARENA_BYTES); p[np] in SI, NULL for nominal values. Refuses bad
+ *  parameters with a message naming "name.param" and its range. */
 hk_status hk_sys_add(hk_system *s, const hk_model_class *cls, const char *name, void *storage,
                      size_t storage_size, const double *p);
 

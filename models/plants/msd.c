@@ -3,10 +3,8 @@
 
 #include "mechanics/mass_spring_damper.h"
 
-static hk_msd msd;
-
 static hk_status build(hk_system *s) {
-  hk_status st = hk_sys_add(s, &hk_msd_class, "msd", &msd, sizeof msd, NULL);
+  hk_status st = hk_sys_add(s, &hk_msd_class, "msd", NULL, 0, NULL);
   if (st == HK_OK) st = hk_sys_input(s, "F", "msd.F");
   if (st == HK_OK) st = hk_sys_output(s, "x", "msd.x");
   if (st == HK_OK) st = hk_sys_output(s, "v", "msd.v");

@@ -1,15 +1,12 @@
 /* servo4.c - the servo4 reference plant in its run-time form, and the composed set-up. */
 #include "plants/servo4.h"
 
-static hk_dc_motor motor;
-static hk_elastic_shaft shaft;
-static hk_inertia load;
-
 static hk_status build_with(hk_system *s, double l_a) {
   double pm[5] = {1.0, l_a, 0.05, 1e-4, 0.0};
-  hk_status st = hk_sys_add(s, &hk_dc_motor_class, "motor", &motor, sizeof motor, pm);
-  if (st == HK_OK) st = hk_sys_add(s, &hk_elastic_shaft_class, "shaft", &shaft, sizeof shaft, NULL);
-  if (st == HK_OK) st = hk_sys_add(s, &hk_inertia_class, "load", &load, sizeof load, NULL);
+  /* instances live in the system's own arena: any number of servo4 systems can coexist */
+  hk_status st = hk_sys_add(s, &hk_dc_motor_class, "motor", NULL, 0, pm);
+  if (st == HK_OK) st = hk_sys_add(s, &hk_elastic_shaft_class, "shaft", NULL, 0, NULL);
+  if (st == HK_OK) st = hk_sys_add(s, &hk_inertia_class, "load", NULL, 0, NULL);
   if (st == HK_OK) st = hk_sys_input(s, "u_a", "motor.u_a");
   if (st == HK_OK) st = hk_sys_connect(s, "motor.w_m", "shaft.w_a");
   if (st == HK_OK) st = hk_sys_connect(s, "load.w", "shaft.w_b");

@@ -267,6 +267,26 @@ static void test_time_exact(void **state) {
   assert_true(hk_sys_time(&sys) == 100.0);
 }
 
+/* plants keep their instances in each system's own arena: two systems do not share them */
+static void test_two_systems_coexist(void **state) {
+  (void)state;
+  static hk_system a, b;
+  assert_int_equal(hk_plant_setup(&hk_plant_servo4, &a, HK_RK4, 1e-4, NULL, HK_GUARD_STOP), HK_OK);
+  hk_real dx_before[4], dx_after[4];
+  hk_sys_rhs(&a, a.x, dx_before);
+#if HK_SCALAR != HK_SCALAR_FIXED
+  assert_int_equal(hk_plant_setup(&hk_plant_servo4_stiff, &b, HK_RK4, 1e-4, NULL, HK_GUARD_STOP), HK_OK);
+#else
+  assert_int_equal(hk_plant_setup(&hk_plant_servo4, &b, HK_RK4, 1e-4, NULL, HK_GUARD_STOP), HK_OK);
+  assert_int_equal(hk_sys_param_request(&b, hk_sys_find_param(&b, "motor.L_a"), 2e-3), HK_OK);
+  assert_int_equal(hk_sys_step(&b), HK_OK);
+#endif
+  hk_sys_rhs(&a, a.x, dx_after);
+  assert_memory_equal(dx_before, dx_after, sizeof dx_before);
+  /* di/dt at rest = u/L_a = 12/1e-3 for a */
+  hk_assert_close(hk_to_double(dx_after[0]), 12000.0, HK_TOL(1e-9, 1e-3, 0.5));
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_algebraic_loop_named),   cmocka_unit_test(test_self_loop_named),
@@ -278,6 +298,7 @@ int main(void) {
 #endif
       cmocka_unit_test(test_param_swap_at_boundary),
       cmocka_unit_test(test_step_split_and_snapshots), cmocka_unit_test(test_time_exact),
+      cmocka_unit_test(test_two_systems_coexist),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
