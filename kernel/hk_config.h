@@ -39,6 +39,18 @@
 /** Largest instance of any model (the staging buffer of a parameter change). */
 #define HK_MAX_INST_BYTES 512
 #endif
+#ifndef HK_MODEL_MAX_STATES
+/** Continuous states of one model (sizes the per-model partial-derivative workspace). */
+#define HK_MODEL_MAX_STATES 16
+#endif
+#ifndef HK_MODEL_MAX_OUTPUTS
+/** Outputs of one model (sizes the per-model partial-derivative workspace). */
+#define HK_MODEL_MAX_OUTPUTS 16
+#endif
+#ifndef HK_MODEL_MAX_INPUTS
+/** Inputs of one model, at most 32 (feedthrough masks are 32 bits). */
+#define HK_MODEL_MAX_INPUTS 32
+#endif
 #ifndef HK_ARENA_BYTES
 /** Instance storage a system keeps for models added without storage of their own. */
 #define HK_ARENA_BYTES 2048

@@ -46,8 +46,9 @@ hk_status hk_model_check_class(const hk_model_class *cls, hk_msg *msg) {
     hk_msgf(msg, "model class %s: a table or function required by its counts is missing", cls->name);
     return HK_EINVAL;
   }
-  if (cls->nu > HK_MODEL_MAX_INPUTS) {
-    hk_msgf(msg, "model class %s: %d inputs, at most %d", cls->name, cls->nu, HK_MODEL_MAX_INPUTS);
+  if (cls->nu > HK_MODEL_MAX_INPUTS || cls->nx > HK_MODEL_MAX_STATES || cls->ny > HK_MODEL_MAX_OUTPUTS) {
+    hk_msgf(msg, "model class %s: %d states, %d inputs, %d outputs; at most %d, %d, %d (hk_config.h)", cls->name,
+            cls->nx, cls->nu, cls->ny, HK_MODEL_MAX_STATES, HK_MODEL_MAX_INPUTS, HK_MODEL_MAX_OUTPUTS);
     return HK_EINVAL;
   }
   return HK_OK;

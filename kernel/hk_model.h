@@ -26,6 +26,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "hk_config.h"
 #include "hk_real.h"
 #include "hk_status.h"
 
@@ -92,8 +93,9 @@ typedef struct hk_model_class {
   hk_energy_fn energy;         /**< optional */
 } hk_model_class;
 
-/** Largest number of inputs one model may have (feedthrough masks are 32 bits). */
-#define HK_MODEL_MAX_INPUTS 32
+#if HK_MODEL_MAX_INPUTS > 32
+#error "HK_MODEL_MAX_INPUTS: feedthrough masks are 32 bits"
+#endif
 
 /** Check p[np] against the class's parameter table: NaN, Inf, [min, max]. Names the parameter. */
 hk_status hk_model_check_params(const hk_model_class *cls, const double *p, hk_msg *msg);

@@ -109,8 +109,8 @@ typedef struct hk_system {
   size_t arena_used;
   /* chain-rule Jacobian workspace */
   hk_real dy[HK_MAX_SIGNALS][HK_MAX_STATES];
-  hk_real pfx[HK_MAX_STATES * HK_MAX_STATES], pfu[HK_MAX_STATES * HK_MODEL_MAX_INPUTS];
-  hk_real pyx[HK_MAX_SIGNALS * HK_MAX_STATES], pyu[HK_MAX_SIGNALS * HK_MODEL_MAX_INPUTS];
+  hk_real pfx[HK_MODEL_MAX_STATES * HK_MODEL_MAX_STATES], pfu[HK_MODEL_MAX_STATES * HK_MODEL_MAX_INPUTS];
+  hk_real pyx[HK_MODEL_MAX_OUTPUTS * HK_MODEL_MAX_STATES], pyu[HK_MODEL_MAX_OUTPUTS * HK_MODEL_MAX_INPUTS];
   hk_msg msg; /**< the last refusal, one line */
 } hk_system;
 
