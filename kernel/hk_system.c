@@ -280,23 +280,55 @@ static void gather(hk_system *s, const hk_inst *in) {
 }
 
 static void outputs_at(hk_system *s, const hk_real *x) {
-  for (int o = 0; o < s->nm; o++) {
-    const hk_inst *in = &s->m[s->order[o]];
-    if (in->cls->ny == 0) continue;
-    gather(s, in);
-    in->cls->outputs(in->data, x + in->x0, s->d + in->d0, s->ubuf, s->sig + in->y0);
+  for (int o = 0; o < s->n_yops; o++) {
+    const hk_op *op = &s->yops[o];
+    for (int r = op->r0; r < op->r1; r++) s->uin[s->rdst[r]] = s->sig[s->rsrc[r]];
+    op->fn(op->data, x + op->x0, s->d + op->d0, s->uin + op->u0, s->sig + op->out);
   }
 }
 
 void hk_sys_rhs(void *sys, const hk_real *x, hk_real *dx) {
   hk_system *s = sys;
   outputs_at(s, x);
+  for (int i = 0; i < s->nin; i++) s->uin[i] = s->sig[s->u_src[i]];
+  for (int o = 0; o < s->n_dxops; o++) {
+    const hk_op *op = &s->dxops[o];
+    op->fn(op->data, x + op->x0, s->d + op->d0, s->uin + op->u0, dx + op->out);
+  }
+}
+
+static int feeds_through(const hk_model_class *c, int k);
+
+/* the plan: flat arrays of calls, resolved once */
+static void build_plan(hk_system *s) {
+  int nr = 0;
+  s->n_yops = s->n_dxops = 0;
+  for (int o = 0; o < s->nm; o++) {
+    const hk_inst *in = &s->m[s->order[o]];
+    const hk_model_class *c = in->cls;
+    if (c->ny == 0) continue;
+    hk_op *op = &s->yops[s->n_yops++];
+    op->fn = c->outputs;
+    op->data = in->data;
+    op->x0 = in->x0, op->d0 = in->d0, op->u0 = in->u0, op->out = in->y0;
+    op->r0 = (uint16_t)nr;
+    for (int k = 0; k < c->nu; k++)
+      if (feeds_through(c, k)) {
+        s->rdst[nr] = (uint16_t)(in->u0 + k);
+        s->rsrc[nr++] = s->u_src[in->u0 + k];
+      }
+    op->r1 = (uint16_t)nr;
+  }
   for (int i = 0; i < s->nm; i++) {
     const hk_inst *in = &s->m[i];
     if (in->cls->nx == 0) continue;
-    gather(s, in);
-    in->cls->derivs(in->data, x + in->x0, s->d + in->d0, s->ubuf, dx + in->x0);
+    hk_op *op = &s->dxops[s->n_dxops++];
+    op->fn = in->cls->derivs;
+    op->data = in->data;
+    op->x0 = in->x0, op->d0 = in->d0, op->u0 = in->u0, op->out = in->x0;
+    op->r0 = op->r1 = 0;
   }
+  for (int i = 0; i < s->nin; i++) s->uin[i] = s->sig[s->u_src[i]];
 }
 
 /* df/dx of the whole system by the chain rule through the connections */
@@ -428,6 +460,7 @@ hk_status hk_sys_finalize(hk_system *s, hk_method m, double h, double t0, const 
   if ((unsigned)policy > HK_GUARD_RESET) FAIL(HK_EINVAL, "guard policy %d: unknown", (int)policy);
   hk_status st = order_models(s);
   if (st != HK_OK) return st;
+  build_plan(s);
   int analytic = 1;
   for (int i = 0; i < s->nm; i++)
     if (s->m[i].cls->partials == NULL) analytic = 0;

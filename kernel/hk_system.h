@@ -62,6 +62,14 @@ typedef struct hk_inst {
   uint16_t x0, d0, y0, u0, p0; /* first state, discrete state, signal, input, parameter */
 } hk_inst;
 
+/** One call of a model function in the evaluation plan (built at finalize). */
+typedef struct hk_op {
+  hk_outputs_fn fn; /* outputs or derivs: the same signature */
+  const void *data;
+  uint16_t x0, d0, u0, out; /* first state, discrete state, input; first output signal or state */
+  uint16_t r0, r1;          /* feedthrough inputs to route first: rdst/rsrc[r0..r1) */
+} hk_op;
+
 /** A saved state: restore it to repeat a test case from the same point. */
 typedef struct hk_sys_snap {
   hk_acc X[HK_MAX_STATES];
@@ -80,6 +88,13 @@ typedef struct hk_system {
   const char *sig_unit[HK_MAX_SIGNALS];
   hk_real sig[HK_MAX_SIGNALS];
   hk_real ubuf[HK_MODEL_MAX_INPUTS];
+  /* the evaluation plan: outputs in order (routing feedthrough inputs just before each), then
+   * every input routed in one flat pass, then the derivatives */
+  hk_op yops[HK_MAX_MODELS], dxops[HK_MAX_MODELS];
+  int n_yops, n_dxops;
+  hk_real uin[HK_MAX_INPUTS];
+  uint16_t rdst[HK_MAX_INPUTS];
+  int16_t rsrc[HK_MAX_INPUTS];
   char ext_in_name[HK_MAX_EXT][HK_MAX_NAME];
   int16_t ext_in_sig[HK_MAX_EXT];
   char ext_out_name[HK_MAX_EXT][HK_MAX_NAME];
