@@ -173,8 +173,9 @@ static bool coef_nz(hk_coef c) {
 #endif
 }
 
-/* X += sum_j hb[j] k[j], x = view of X */
-static void finish(const hk_integrator *it, int s, int n, hk_acc *X, hk_real *x) {
+/* X += sum_j c[j] k[j] over s stages (zero coefficients skipped), then x = view of X: the one
+ * place a step's result enters the accumulator, exact in fixed point */
+static void accumulate(int n, hk_acc *X, hk_real *x, int s, const hk_coef *c, const hk_real *const *k) {
   (void)X;
   for (int q = 0; q < n; q++) {
 #if HK_ACC_IS_REAL
@@ -183,7 +184,7 @@ static void finish(const hk_integrator *it, int s, int n, hk_acc *X, hk_real *x)
     hk_acc a = X[q];
 #endif
     for (int j = 0; j < s; j++)
-      if (coef_nz(it->hb[j])) a = hk_acc_madd(a, it->hb[j], it->k[j][q]);
+      if (coef_nz(c[j])) a = hk_acc_madd(a, c[j], k[j][q]);
 #if HK_ACC_IS_REAL
     x[q] = a;
 #else
@@ -191,6 +192,13 @@ static void finish(const hk_integrator *it, int s, int n, hk_acc *X, hk_real *x)
     x[q] = hk_acc_real(a);
 #endif
   }
+}
+
+/* X += sum_j hb[j] k[j] */
+static void finish(const hk_integrator *it, int s, int n, hk_acc *X, hk_real *x) {
+  const hk_real *k[7];
+  for (int j = 0; j < s; j++) k[j] = it->k[j];
+  accumulate(n, X, x, s, it->hb, k);
 }
 
 /* generic explicit RK on the step-scaled tableau */
@@ -354,25 +362,12 @@ static unsigned newton_radau(hk_integrator *it, const hk_ode *ode, const hk_real
   return HK_STEP_NEWTON_FAIL;
 }
 
-/* X += c1*K1 (+ c2*K2): the update in the accumulator, exact in fixed point */
+/* X += c1*K1 (+ c2*K2) */
 static void add_stage(int n, hk_acc *X, hk_real *x, hk_coef c1, const hk_real *k1, hk_coef c2,
                       const hk_real *k2) {
-  for (int q = 0; q < n; q++) {
-#if HK_ACC_IS_REAL
-    (void)X;
-    hk_acc a = x[q];
-#else
-    hk_acc a = X[q];
-#endif
-    a = hk_acc_madd(a, c1, k1[q]);
-    if (k2) a = hk_acc_madd(a, c2, k2[q]);
-#if HK_ACC_IS_REAL
-    x[q] = a;
-#else
-    X[q] = a;
-    x[q] = hk_acc_real(a);
-#endif
-  }
+  const hk_coef c[2] = {c1, c2};
+  const hk_real *k[2] = {k1, k2};
+  accumulate(n, X, x, k2 ? 2 : 1, c, k);
 }
 
 static unsigned step_rosenbrock(hk_integrator *it, const hk_ode *ode, hk_acc *X, hk_real *x) {
