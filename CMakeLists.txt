@@ -1,6 +1,7 @@
 # hilkit: a fixed-step, allocation-free C simulation kernel for embedded targets.
 cmake_minimum_required(VERSION 3.20)
-project(hilkit VERSION 0.1.0 LANGUAGES C CXX)
+# C only for now: C++17 is allowed in tools/ and tests/ (enable_language(CXX) there when used)
+project(hilkit VERSION 0.1.0 LANGUAGES C)
 
 set(HK_SCALAR "double" CACHE STRING "scalar build: double, float or fixed")
 set_property(CACHE HK_SCALAR PROPERTY STRINGS double float fixed)

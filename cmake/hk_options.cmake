@@ -16,6 +16,10 @@ add_library(hk_options INTERFACE)
 target_compile_definitions(hk_options INTERFACE ${HK_SCALAR_DEF} HK_FIX_FRAC=${HK_FIX_FRAC})
 target_compile_options(hk_options INTERFACE ${HK_WARNINGS} -ffp-contract=off
   $<$<COMPILE_LANGUAGE:C>:-Wvla -Wstrict-prototypes>)
+if(CMAKE_CROSSCOMPILING)
+  # tests run under an emulator: sweeps sample less (HK_N in tests/support/hk_test.h)
+  target_compile_definitions(hk_options INTERFACE HK_TEST_EMULATED)
+endif()
 if(HK_SANITIZE)
   target_compile_options(hk_options INTERFACE -fsanitize=address,undefined -fno-sanitize-recover=all
     -fno-omit-frame-pointer)

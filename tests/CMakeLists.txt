@@ -1,5 +1,9 @@
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(CMOCKA REQUIRED cmocka)
+if(CMAKE_CROSSCOMPILING)
+  include(${PROJECT_SOURCE_DIR}/cmake/hk_cmocka_src.cmake)
+else()
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(CMOCKA REQUIRED cmocka)
+endif()
 
 add_library(hk_testutil STATIC support/hk_test.c)
 target_include_directories(hk_testutil PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support ${CMOCKA_INCLUDE_DIRS})

@@ -213,7 +213,7 @@ static void test_sincos_sweep(void **state) {
   (void)state;
   double r = dmin(100.0, rmax * 0.999);
   stat ss = {0}, sc = {0};
-  double st = step_for(-r, r, 4e6);
+  double st = step_for(-r, r, HK_N(4e6));
   for (double x = -r; x <= r; x += st) sweep_sincos(&ss, &sc, x);
   char what[64];
   snprintf(what, sizeof what, "sin [-%g, %g]", r, r);
@@ -269,7 +269,7 @@ static void test_sincos_large(void **state) {
   r = rmax;
 #endif
   stat ss = {0}, sc = {0};
-  for (int i = 0; i < 1000000; i++) sweep_sincos(&ss, &sc, rng_uniform(-r, r));
+  for (int i = 0; i < (int)HK_N(1000000); i++) sweep_sincos(&ss, &sc, rng_uniform(-r, r));
   /* the extremes of the format and multiples of pi/2 near the top */
   sweep_sincos(&ss, &sc, r);
   sweep_sincos(&ss, &sc, -r);
@@ -344,13 +344,13 @@ static void test_atan2_grid(void **state) {
     for (int j = -200; j <= 200; j++) check_atan2(&s, i * gs, j * gs);
   /* rays at many angles and radii */
   double rr = dmin(1000.0, rmax * 0.7);
-  for (int i = 0; i < 200000; i++) {
+  for (int i = 0; i < (int)HK_N(200000); i++) {
     double t = rng_uniform(-3.2, 3.2), rad = rng_uniform(0.0, rr);
     check_atan2(&s, rad * sin(t), rad * cos(t));
   }
   /* random points over the whole range */
   double rfull = dmin(rmax, 32000.0);
-  for (int i = 0; i < 500000; i++) check_atan2(&s, rng_uniform(-rfull, rfull), rng_uniform(-rfull, rfull));
+  for (int i = 0; i < (int)HK_N(500000); i++) check_atan2(&s, rng_uniform(-rfull, rfull), rng_uniform(-rfull, rfull));
   /* points close to the diagonals and to the octant table boundaries (t = (2i-1)/16) */
   for (int i = 0; i < 17; i++) {
     double t = i / 16.0;
@@ -407,14 +407,14 @@ static void test_sqrt_sweep(void **state) {
   stat s = {0};
   double top = dmin(rmax, 32767.0);
 #if HK_SCALAR == HK_SCALAR_FIXED
-  for (int32_t v = 0; v <= (1 << 20); v++) check_sqrt(&s, v * lsb); /* every small value */
+  for (int32_t v = 0; v <= (int32_t)HK_N(1 << 20); v++) check_sqrt(&s, v * lsb); /* every small value */
   check_sqrt(&s, rmax);
 #else
-  for (int v = 0; v <= (1 << 20); v++) check_sqrt(&s, v * 1e-6);
+  for (int v = 0; v <= (int)HK_N(1 << 20); v++) check_sqrt(&s, v * 1e-6);
 #endif
-  double st = step_for(0, top, 2e6);
+  double st = step_for(0, top, HK_N(2e6));
   for (double x = 0; x <= top; x += st) check_sqrt(&s, x);
-  for (int i = 0; i < 500000; i++) check_sqrt(&s, rng_uniform(0, top));
+  for (int i = 0; i < (int)HK_N(500000); i++) check_sqrt(&s, rng_uniform(0, top));
   /* near perfect squares and squares of halves */
   for (int k = 1; k * k <= top; k++)
     for (int j = -50; j <= 50; j++) {
@@ -480,9 +480,9 @@ static void test_exp_sweep(void **state) {
 #else
   double lo = -11.0, hi = 10.3;
 #endif
-  double st = step_for(lo, hi, 4e6);
+  double st = step_for(lo, hi, HK_N(4e6));
   for (double x = lo; x <= hi; x += st) check_exp(&s, x, &sats);
-  for (int i = 0; i < 500000; i++) check_exp(&s, rng_uniform(lo, hi), &sats);
+  for (int i = 0; i < (int)HK_N(500000); i++) check_exp(&s, rng_uniform(lo, hi), &sats);
   char what[64];
   snprintf(what, sizeof what, "exp [%.4g, %.4g]", lo, hi);
   stat_report(what, &s, B_EXP);
@@ -501,7 +501,7 @@ static void test_exp_edges(void **state) {
   if (bot > -rmax)
     for (int j = -3000; j <= 3000; j++) check_exp(&s, bot + j * lsb, &sats);
   /* far out: saturation (counted) or 0 (not counted), over the whole format */
-  for (int i = 0; i < 200000; i++) check_exp(&s, rng_uniform(-rmax, rmax), &sats);
+  for (int i = 0; i < (int)HK_N(200000); i++) check_exp(&s, rng_uniform(-rmax, rmax), &sats);
   check_exp(&s, rmax, &sats);
   check_exp(&s, -rmax, &sats);
   assert_true(sats > 0);

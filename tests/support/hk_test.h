@@ -14,6 +14,15 @@
 /** True when the CI environment variable is "true": skips for missing tools then fail. */
 int hk_test_ci(void);
 
+/** Points of a sweep: all of them on the host, a twentieth under an emulator (cross builds
+ *  define HK_TEST_EMULATED), so the emulated suites stay within minutes. The verdicts and
+ *  tolerances are the same; only the sample count differs. */
+#ifdef HK_TEST_EMULATED
+#define HK_N(n) ((n) / 20 + 1)
+#else
+#define HK_N(n) (n)
+#endif
+
 /** Absolute tolerance a test uses in the current scalar build: pick one of three. */
 #if HK_SCALAR == HK_SCALAR_DOUBLE
 #define HK_TOL(d, f, x) (d)
