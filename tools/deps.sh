@@ -1,8 +1,13 @@
 #!/usr/bin/env bash
-# deps.sh - install what hilkit needs to build and test, on Debian or Ubuntu (idempotent).
-# Skips apt entirely when everything is present already.
+# deps.sh [--cross] - install what hilkit needs on Debian or Ubuntu (idempotent; apt is skipped
+# entirely when everything is present). --cross adds the ARM cross compilers, newlib and QEMU
+# for the target presets (aarch64-linux, armhf-linux, cortex-m4f, cortex-m0, cortex-m0-double).
 set -euo pipefail
 pkgs=(cmake ninja-build gcc g++ pkg-config libcmocka-dev)
+if [ "${1:-}" = --cross ]; then
+  pkgs+=(gcc-aarch64-linux-gnu libc6-dev-arm64-cross gcc-arm-linux-gnueabihf libc6-dev-armhf-cross
+    gcc-arm-none-eabi libnewlib-arm-none-eabi binutils-arm-none-eabi qemu-user qemu-system-arm xz-utils)
+fi
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
