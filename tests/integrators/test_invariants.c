@@ -249,7 +249,8 @@ static void test_robertson_divergence_flagged(void **state) {
     unsigned fl = tst_step(&it, &ode, &s);
     bool finite = isfinite(tst_get(&s, 0)) && isfinite(tst_get(&s, 1)) && isfinite(tst_get(&s, 2));
     print_message("  %-18s h = 0.05 from (1, 0, 0): flags 0x%x, state %s, newton_nonconv %u\n",
-                  hk_method_name(ms[i]), fl, finite ? "finite" : "non-finite", it.newton_nonconv);
+                  hk_method_name(ms[i]), fl, finite ? "finite" : "non-finite",
+                  (unsigned)it.newton_nonconv);
     assert_true(finite || (fl & HK_STEP_NEWTON_FAIL) != 0);
     assert_true(finite || it.newton_nonconv == 1);
   }

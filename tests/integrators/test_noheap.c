@@ -7,7 +7,8 @@
  * hk_int_step calls and nothing else (no CMocka call, no printing: those may allocate), for
  * every method and along every path of a step: analytic and difference Jacobians, Jacobian
  * reuse, the Dormand-Prince FSAL stage, Newton non-convergence, zero pivots, Stormer-Verlet,
- * and a 12-state chain for the LU with pivoting (24 x 24 for Radau IIA).
+ * and a 12-state chain for the LU with pivoting (24 x 24 for Radau IIA). On newlib (bare
+ * metal) they forward to its _malloc_r family instead.
  *
  * Builds: double, float and fixed. Not under HK_SANITIZE: ASan replaces malloc itself
  * (tests/integrators/CMakeLists.txt).
@@ -19,10 +20,23 @@
 
 /* ---- the allocator hooks ---- */
 
+#ifdef __NEWLIB__
+/* newlib (bare metal): malloc, calloc, realloc and free are wrappers around the reentrant
+ * _malloc_r family (stdlib.h), so defining them here replaces newlib's */
+#define libc_malloc(size) _malloc_r(_REENT, (size))
+#define libc_calloc(n, size) _calloc_r(_REENT, (n), (size))
+#define libc_realloc(p, size) _realloc_r(_REENT, (p), (size))
+#define libc_free(p) _free_r(_REENT, (p))
+#else
 extern void *__libc_malloc(size_t size);
 extern void *__libc_calloc(size_t n, size_t size);
 extern void *__libc_realloc(void *p, size_t size);
 extern void __libc_free(void *p);
+#define libc_malloc __libc_malloc
+#define libc_calloc __libc_calloc
+#define libc_realloc __libc_realloc
+#define libc_free __libc_free
+#endif
 
 static volatile int armed;
 static volatile unsigned long armed_calls, total_calls;
@@ -33,19 +47,19 @@ static void count(void) {
 }
 void *malloc(size_t size) {
   count();
-  return __libc_malloc(size);
+  return libc_malloc(size);
 }
 void *calloc(size_t n, size_t size) {
   count();
-  return __libc_calloc(n, size);
+  return libc_calloc(n, size);
 }
 void *realloc(void *p, size_t size) {
   count();
-  return __libc_realloc(p, size);
+  return libc_realloc(p, size);
 }
 void free(void *p) {
   count();
-  __libc_free(p);
+  libc_free(p);
 }
 
 /* the hooks are live: a malloc through a pointer the compiler cannot see through is counted */

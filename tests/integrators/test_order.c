@@ -14,6 +14,9 @@
  * errors (1e-2..1e-3) stay well above their round-off.
  */
 #include <complex.h>
+#ifndef CMPLX /* C11, missing from newlib's complex.h */
+#define CMPLX(x, y) __builtin_complex((double)(x), (double)(y))
+#endif
 #include <string.h>
 
 #include "int_common.h"
@@ -99,7 +102,7 @@ static double global_error(const problem *p, hk_method m, int N, const hk_int_op
   for (int i = 0; i < N; i++) fl |= tst_step(&it, &ode, &s);
   if (fl != 0) {
     print_error("%s on %s, N = %d: step flags 0x%x (Newton %u, singular %u)\n", hk_method_name(m),
-                p->name, N, fl, it.newton_nonconv, it.singular);
+                p->name, N, fl, (unsigned)it.newton_nonconv, (unsigned)it.singular);
     fail();
   }
   double ye[2], e = 0;

@@ -13,6 +13,9 @@
  * energies of 7000 J to 1e-3 J are beyond float, and the fixed build has no libm.
  */
 #include <complex.h>
+#ifndef CMPLX /* C11, missing from newlib's complex.h */
+#define CMPLX(x, y) __builtin_complex((double)(x), (double)(y))
+#endif
 
 #include "int_common.h"
 

@@ -10,6 +10,9 @@
  * coefficient range (|h a_ij| < 1) and 1e-12 is far below float's resolution.
  */
 #include <complex.h>
+#ifndef CMPLX /* C11, missing from newlib's complex.h */
+#define CMPLX(x, y) __builtin_complex((double)(x), (double)(y))
+#endif
 
 #include "int_common.h"
 

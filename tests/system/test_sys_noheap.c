@@ -4,36 +4,51 @@
  * The executable defines malloc, calloc, realloc and free itself, so calls from shared
  * libraries are caught too (a linker --wrap misses those). They forward to glibc's
  * __libc_* entry points and count calls while `armed` is set; only the stepping is armed.
- * Not built under the sanitizers, which replace the allocator. Builds: double, float, fixed. */
+ * Not built under the sanitizers, which replace the allocator. Builds: double, float, fixed.
+ * On newlib (bare metal) they forward to its _malloc_r family instead. */
 #include <stddef.h>
+#include <stdlib.h>
 
 #include "hk_test.h"
 #include "hk_plant.h"
 #include "plants/plants.h"
 
+#ifdef __NEWLIB__
+/* newlib (bare metal): malloc, calloc, realloc and free are wrappers around the reentrant
+ * _malloc_r family (stdlib.h), so defining them here replaces newlib's */
+#define libc_malloc(n) _malloc_r(_REENT, (n))
+#define libc_calloc(n, m) _calloc_r(_REENT, (n), (m))
+#define libc_realloc(p, n) _realloc_r(_REENT, (p), (n))
+#define libc_free(p) _free_r(_REENT, (p))
+#else
 extern void *__libc_malloc(size_t);
 extern void *__libc_calloc(size_t, size_t);
 extern void *__libc_realloc(void *, size_t);
 extern void __libc_free(void *);
+#define libc_malloc __libc_malloc
+#define libc_calloc __libc_calloc
+#define libc_realloc __libc_realloc
+#define libc_free __libc_free
+#endif
 
 static volatile int armed;
 static volatile unsigned long heap_calls;
 
 void *malloc(size_t n) {
   if (armed) heap_calls++;
-  return __libc_malloc(n);
+  return libc_malloc(n);
 }
 void *calloc(size_t n, size_t m) {
   if (armed) heap_calls++;
-  return __libc_calloc(n, m);
+  return libc_calloc(n, m);
 }
 void *realloc(void *p, size_t n) {
   if (armed) heap_calls++;
-  return __libc_realloc(p, n);
+  return libc_realloc(p, n);
 }
 void free(void *p) {
   if (armed) heap_calls++;
-  __libc_free(p);
+  libc_free(p);
 }
 
 static hk_system sys;
