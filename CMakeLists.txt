@@ -31,3 +31,9 @@ endif()
 if(HK_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
+
+# firmware for the target cost report (tools/bench/fw/target_report.sh); the port's library
+# hk_baremetal is defined with the tests (its own tests need CMocka)
+if(HK_TARGET MATCHES "^cortex-" AND TARGET hk_baremetal)
+  add_subdirectory(tools/bench/fw)
+endif()

@@ -55,6 +55,12 @@
 /** Instance storage a system keeps for models added without storage of their own. */
 #define HK_ARENA_BYTES 2048
 #endif
+#ifndef HK_METHODS
+/** Integration methods compiled in, one bit per hk_method (bit 3 = rk4, bit 9 = rosenbrock2;
+ *  see hk_integrator.h); the default is every method. A small target compiles only the ones
+ *  its plants use, and asking for another is refused at init. */
+#define HK_METHODS 0x7FFu
+#endif
 #ifndef HK_MAX_NAME
 /** Longest dotted name, e.g. "motor.i_a", including the terminator. */
 #define HK_MAX_NAME 48

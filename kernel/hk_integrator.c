@@ -5,6 +5,9 @@
 
 #include "hk_linalg.h"
 
+/* methods compiled into this build (HK_METHODS in hk_config.h): the others fold away */
+#define HAS(m) ((HK_METHODS >> (m)) & 1u)
+
 static const char *const method_names[HK_METHOD_COUNT] = {
     "euler",          "heun",      "midpoint",          "rk4",    "dopri5",      "implicit_euler",
     "trapezoid",      "implicit_midpoint", "radau3", "rosenbrock2", "verlet"};
@@ -43,9 +46,10 @@ static const double radau_a[2][2] = {{5.0 / 12, -1.0 / 12}, {3.0 / 4, 1.0 / 4}};
 /* Wolfbrandt, §14.10: gamma = 1/(2 + sqrt 2) = 1 - 1/sqrt 2 */
 #define ROS_GAMMA 0.29289321881345247560
 
+/* the explicit tableaux of at most 4 stages (Dormand-Prince has its own arrays) */
 typedef struct erk_tab {
   int s;
-  double a[7][6], b[7];
+  double a[4][3], b[4];
 } erk_tab;
 
 static const erk_tab tab_euler = {1, {{0}}, {1}};
@@ -82,6 +86,11 @@ hk_status hk_int_init(hk_integrator *it, hk_method m, double h, int n, const hk_
     hk_msgf(msg, "method %d: unknown (0..%d)", (int)m, HK_METHOD_COUNT - 1);
     return HK_EMETHOD;
   }
+  if (!HAS(m)) {
+    hk_msgf(msg, "method %s is not compiled into this build (HK_METHODS = 0x%x)", method_names[m],
+            (unsigned)HK_METHODS);
+    return HK_EMETHOD;
+  }
   if (!(h > 0) || h - h != 0) {
     hk_msgf(msg, "step h = %g: must be positive and finite", h);
     return HK_EINVAL;
@@ -99,12 +108,12 @@ hk_status hk_int_init(hk_integrator *it, hk_method m, double h, int n, const hk_
   const erk_tab *t = NULL;
   hk_status st = HK_OK;
   switch (m) {
-  case HK_EULER: t = &tab_euler; break;
-  case HK_HEUN: t = &tab_heun; break;
-  case HK_MIDPOINT: t = &tab_midpoint; break;
-  case HK_RK4: t = &tab_rk4; break;
+  case HK_EULER: t = HAS(HK_EULER) ? &tab_euler : NULL; break;
+  case HK_HEUN: t = HAS(HK_HEUN) ? &tab_heun : NULL; break;
+  case HK_MIDPOINT: t = HAS(HK_MIDPOINT) ? &tab_midpoint : NULL; break;
+  case HK_RK4: t = HAS(HK_RK4) ? &tab_rk4 : NULL; break;
   case HK_DOPRI5:
-    for (int i = 0; i < 7 && st == HK_OK; i++) {
+    for (int i = 0; i < 7 && st == HK_OK && HAS(HK_DOPRI5); i++) {
       for (int j = 0; j < i && st == HK_OK; j++) st = coef(&it->ha[i][j], h * dp_a[i][j], msg);
       if (st == HK_OK) st = coef(&it->hb[i], h * dp_b[i], msg);
       if (st == HK_OK) st = coef(&it->he[i], h * (dp_b[i] - dp_bh[i]), msg);
@@ -427,11 +436,18 @@ unsigned hk_int_step(hk_integrator *it, const hk_ode *ode, hk_acc *X, hk_real *x
   int n = it->n;
   unsigned fl = 0;
   switch (it->method) {
-  case HK_EULER: erk(it, ode, 1, false, x); finish(it, 1, n, X, x); break;
+  case HK_EULER:
+    if (HAS(HK_EULER)) erk(it, ode, 1, false, x), finish(it, 1, n, X, x);
+    break;
   case HK_HEUN:
-  case HK_MIDPOINT: erk(it, ode, 2, false, x); finish(it, 2, n, X, x); break;
-  case HK_RK4: hk_rk4_inline(it, ode->f, ode->ctx, n, X, x, it->k, it->tmp); break;
+  case HK_MIDPOINT:
+    if (HAS(HK_HEUN) || HAS(HK_MIDPOINT)) erk(it, ode, 2, false, x), finish(it, 2, n, X, x);
+    break;
+  case HK_RK4:
+    if (HAS(HK_RK4)) hk_rk4_inline(it, ode->f, ode->ctx, n, X, x, it->k, it->tmp);
+    break;
   case HK_DOPRI5: {
+    if (!HAS(HK_DOPRI5)) break;
     bool reuse = it->fsal_valid;
     if (reuse)
       for (int q = 0; q < n; q++) it->k[0][q] = it->k[6][q];
@@ -451,6 +467,7 @@ unsigned hk_int_step(hk_integrator *it, const hk_ode *ode, hk_acc *X, hk_real *x
   case HK_IMPLICIT_EULER:
   case HK_IMPLICIT_MIDPOINT:
   case HK_TRAPEZOID: {
+    if (!HAS(HK_IMPLICIT_EULER) && !HAS(HK_IMPLICIT_MIDPOINT) && !HAS(HK_TRAPEZOID)) break;
     hk_real *f0 = it->k[0], *z = it->z;
     ode->f(ode->ctx, x, f0);
     fl = prepare(it, ode, x, f0);
@@ -461,6 +478,7 @@ unsigned hk_int_step(hk_integrator *it, const hk_ode *ode, hk_acc *X, hk_real *x
     break;
   }
   case HK_RADAU3: {
+    if (!HAS(HK_RADAU3)) break;
     hk_real *f0 = it->k[0];
     ode->f(ode->ctx, x, f0);
     fl = prepare(it, ode, x, f0);
@@ -470,8 +488,12 @@ unsigned hk_int_step(hk_integrator *it, const hk_ode *ode, hk_acc *X, hk_real *x
     add_stage(n, X, x, it->ha[1][0], it->z, it->ha[1][1], it->z + n);
     break;
   }
-  case HK_ROSENBROCK2: fl = step_rosenbrock(it, ode, X, x); break;
-  case HK_VERLET: fl = step_verlet(it, ode, X, x); break;
+  case HK_ROSENBROCK2:
+    if (HAS(HK_ROSENBROCK2)) fl = step_rosenbrock(it, ode, X, x);
+    break;
+  case HK_VERLET:
+    if (HAS(HK_VERLET)) fl = step_verlet(it, ode, X, x);
+    break;
   default: break;
   }
   if (fl & HK_STEP_NEWTON_FAIL) it->newton_nonconv++;

@@ -470,7 +470,8 @@ hk_status hk_sys_finalize(hk_system *s, hk_method m, double h, double t0, const 
   s->ode.ctx = s;
   s->ode.n = s->nx;
   s->ode.f = hk_sys_rhs;
-  s->ode.jac = analytic ? sys_jac : NULL;
+  /* the chain rule is linked only where a Jacobian method is compiled in (HK_METHODS) */
+  s->ode.jac = analytic && (HK_METHODS & HK_IMPLICIT_METHODS) ? sys_jac : NULL;
   s->ode.kind = s->kind;
   st = hk_int_check(&s->integ, &s->ode, &s->msg);
   if (st != HK_OK) return st;
