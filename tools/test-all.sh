@@ -10,7 +10,7 @@ cd "$(dirname "$0")/.."
 bash tools/deps.sh
 start=$(date +%s)
 host=(double float fixed sanitize sanitize-fixed)
-targets=(aarch64-linux armhf-linux cortex-m0 cortex-m0-double)
+targets=(aarch64-linux armhf-linux cortex-m4f cortex-m0 cortex-m0-double)
 run() {
   local p=$1 t0
   t0=$(date +%s)

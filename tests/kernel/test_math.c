@@ -4,7 +4,8 @@
  * asserts a bound a little above that measurement:
  * - fixed build: absolute error in LSB (2^-HK_FIX_FRAC) against libm in double on the exact
  *   input value; hk_sqrt is also checked for exact rounding in integer arithmetic;
- * - float build: against libm in double, as ulps of float plus absolute/relative error;
+ * - float build: against libm in double, as ulps of float plus absolute/relative error, and a
+ *   printed checksum of the results (hilkit's own functions: the same on every target);
  * - double build: against the long double functions (sinl, ...), as ulps of double plus
  *   absolute/relative error (where long double is no wider than double the reference is libm
  *   in double itself and the errors measure 0).
@@ -13,6 +14,7 @@
 #include <float.h>
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
 
 #include "hk_math.h"
 #include "hk_test.h"
@@ -146,10 +148,11 @@ static void stat_report(const char *what, const stat *s, double bound) {
 #define B_SQRT 0.501
 #define B_EXP 0.501
 #elif HK_SCALAR == HK_SCALAR_FLOAT
-#define B_SIN 0.6   /* glibc 2.36 sinf/cosf: 0.561 ulp measured */
-#define B_ATAN2 1.6 /* atan2f: 1.455 ulp */
+/* hilkit's own functions (hk_math.c), the same bits on every C library */
+#define B_SIN 0.8   /* sin 0.751, cos 0.737 ulp measured; 0.778 over every float */
+#define B_ATAN2 0.6 /* 0.529 ulp */
 #define B_SQRT 0.501
-#define B_EXP 0.55 /* expf: 0.502 ulp */
+#define B_EXP 0.65 /* 0.611 ulp; 0.624 over every float with a normal result */
 #else
 #define B_SIN 0.6   /* sin/cos: 0.561 ulp (cos near pi/2) */
 #define B_ATAN2 0.6 /* atan2: 0.520 ulp */
@@ -290,6 +293,27 @@ static void test_sincos_large(void **state) {
   stat_report(what, &sc, B_SIN);
   assert_no_counts();
 }
+
+#if HK_SCALAR == HK_SCALAR_FLOAT
+/* float: every finite argument, up to FLT_MAX (the reduction is exact for all of them): random
+ * bit patterns above 32000, the results in [-1, 1] */
+static void test_sincos_huge(void **state) {
+  (void)state;
+  stat ss = {0}, sc = {0};
+  const uint32_t lo = 0x46FA0000u, span = 0x7F800000u - lo; /* 32000 .. FLT_MAX */
+  for (int i = 0; i < (int)HK_N(1000000); i++) {
+    uint32_t u = lo + (uint32_t)(rng() % span);
+    float x;
+    memcpy(&x, &u, sizeof x);
+    sweep_sincos(&ss, &sc, (double)x);
+    assert_true(hk_le(hk_abs(hk_sin(x)), HK_R(1)) && hk_le(hk_abs(hk_cos(x)), HK_R(1)));
+  }
+  sweep_sincos(&ss, &sc, (double)FLT_MAX);
+  stat_report("sin huge 32000 <= |x| <= FLT_MAX", &ss, B_SIN);
+  stat_report("cos huge 32000 <= |x| <= FLT_MAX", &sc, B_SIN);
+  assert_no_counts();
+}
+#endif
 
 static void test_sincos_special(void **state) {
   (void)state;
@@ -527,6 +551,66 @@ static void test_exp_edges(void **state) {
   assert_int_equal(hk_num_counters.domain, 0);
 }
 
+/* ---- float: the same bits everywhere ---------------------------------------------------- */
+
+#if HK_SCALAR == HK_SCALAR_FLOAT
+/* The float build's sin, cos, atan2 and exp are hilkit's own (hk_math.c), so their results are
+ * the same bits with every C library and on every target (host, Cortex-M4F). A checksum of the
+ * results at fixed inputs (FNV-1a over the bit patterns), printed so that builds can be
+ * compared. The inputs come from integer arithmetic and exact float operations only, and the
+ * same number of them in every build (not HK_N). */
+static uint32_t fnv_add(uint32_t h, float v) {
+  uint32_t u;
+  memcpy(&u, &v, sizeof u);
+  for (int i = 0; i < 4; i++) h = (h ^ ((u >> (8 * i)) & 0xFFu)) * 16777619u;
+  return h;
+}
+static uint32_t bits_state = 0x12345678u;
+/* a finite float from random bits (xorshift32): every exponent */
+static float rand_float(void) {
+  for (;;) {
+    bits_state ^= bits_state << 13;
+    bits_state ^= bits_state >> 17;
+    bits_state ^= bits_state << 5;
+    if ((bits_state & 0x7F800000u) != 0x7F800000u) {
+      float f;
+      memcpy(&f, &bits_state, sizeof f);
+      return f;
+    }
+  }
+}
+
+static void test_float_checksum(void **state) {
+  (void)state;
+  const int n = 4096;
+  uint32_t h = 2166136261u;
+  for (int i = 0; i < n; i++) {
+    float a = (float)(i - n / 2) * 0.0625f, r = rand_float(); /* [-128, 128) and anywhere */
+    h = fnv_add(fnv_add(h, hk_sin(a)), hk_cos(a));
+    h = fnv_add(fnv_add(h, hk_sin(r)), hk_cos(r));
+  }
+  for (int i = 0; i < n; i++) {
+    float a = -104.0f + (float)i * 0.046875f; /* [-104, 88) */
+    float r = rand_float();
+    h = fnv_add(fnv_add(h, hk_exp(a)), hk_exp(r < 88.0f ? r : -r));
+  }
+  for (int i = 0; i < n; i++) {
+    float ya = (float)(i % 64 - 32) * 0.25f, xa = (float)(i / 64 - 32) * 0.25f;
+    float yr = rand_float(), xr = rand_float(); /* in this order (not as two arguments) */
+    h = fnv_add(fnv_add(h, hk_atan2(ya, xa)), hk_atan2(yr, xr));
+  }
+  static const float sp[] = {0.0f,      -0.0f,   1.0f,     -1.0f,    HUGE_VALF,
+                             -HUGE_VALF, FLT_MAX, -FLT_MIN, 0x1p-149f};
+  for (size_t i = 0; i < sizeof sp / sizeof sp[0]; i++)
+    for (size_t j = 0; j < sizeof sp / sizeof sp[0]; j++) h = fnv_add(h, hk_atan2(sp[i], sp[j]));
+  print_message("[float] checksum of hk_sin, hk_cos, hk_exp, hk_atan2 results: 0x%08x\n",
+                (unsigned)h);
+  /* committed: host and Cortex-M4F (and any C library) must give exactly these bits */
+  assert_true((unsigned)h == 0x67f5db6eu);
+  assert_no_counts();
+}
+#endif
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test_setup(test_sincos_sweep, setup),  cmocka_unit_test_setup(test_sincos_near_pi, setup),
@@ -534,6 +618,9 @@ int main(void) {
       cmocka_unit_test_setup(test_atan2_grid, setup),    cmocka_unit_test_setup(test_atan2_special, setup),
       cmocka_unit_test_setup(test_sqrt_sweep, setup),    cmocka_unit_test_setup(test_sqrt_domain, setup),
       cmocka_unit_test_setup(test_exp_sweep, setup),     cmocka_unit_test_setup(test_exp_edges, setup),
+#if HK_SCALAR == HK_SCALAR_FLOAT
+      cmocka_unit_test_setup(test_sincos_huge, setup),   cmocka_unit_test_setup(test_float_checksum, setup),
+#endif
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
