@@ -94,11 +94,9 @@ static void test_overruns_counted(void **state) {
   (void)state;
   assert_int_equal(hk_plant_setup(&hk_plant_servo4, &ticked, HK_RK4, 1e-4, NULL, HK_GUARD_STOP), HK_OK);
   uint32_t per_step = step_counts(&ticked, 10) / 10;
-  if (per_step < 8) {
-    /* SysTick does not follow the instructions (an emulator on host time) */
-    print_message("  a step takes %lu SysTick counts: no period can be shorter\n", (unsigned long)per_step);
-    skip();
-  }
+  /* qemu-run.sh runs with -icount, so SysTick follows the instructions; if it does not, the
+   * emulator is misconfigured and this test says so rather than skipping */
+  if (per_step < 8) fail_msg("a step takes %lu SysTick counts: SysTick does not count instructions", (unsigned long)per_step);
   run_ticked(per_step / 4, 20);
   assert_int_equal(hk_bm_tick_steps(), 20);
   assert_true(hk_bm_tick_overruns() >= 10);
