@@ -19,3 +19,8 @@ hk_add_test(test_pneumatic SOURCES test_pneumatic.c BUILDS double)
 if(NOT HK_SANITIZE)
   hk_add_test(test_noheap SOURCES test_noheap.c BUILDS double float fixed)
 endif()
+
+# Stormer-Verlet over 10^6 steps: labelled long (see tests/system/CMakeLists.txt)
+if(TEST test_invariants)
+  set_tests_properties(test_invariants PROPERTIES LABELS long)
+endif()

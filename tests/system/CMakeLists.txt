@@ -19,3 +19,11 @@ if(TARGET hilkit)
     target_include_directories(test_compose PRIVATE ${HK_GEN})
   endif()
 endif()
+
+# tests with 10^6-step runs (t = 100 exactly, the determinism hash): labelled, so `ctest -LE long`
+# leaves them out; every target still runs them (each emulated suite stays within about a minute)
+foreach(t test_system test_servo4)
+  if(TEST ${t})
+    set_tests_properties(${t} PROPERTIES LABELS long)
+  endif()
+endforeach()
