@@ -17,7 +17,7 @@ hk_add_test(test_pneumatic SOURCES test_pneumatic.c BUILDS double)
 
 # no heap inside hk_int_step; defines malloc/calloc/realloc/free, which ASan replaces
 if(NOT HK_SANITIZE)
-  hk_add_test(test_noheap SOURCES test_noheap.c BUILDS double float fixed)
+  hk_add_test(test_noheap SOURCES test_noheap.c ../support/hk_heapwatch.c BUILDS double float fixed)
 endif()
 
 # Stormer-Verlet over 10^6 steps: labelled long (see tests/system/CMakeLists.txt)

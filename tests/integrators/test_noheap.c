@@ -1,14 +1,13 @@
 /* test_noheap.c - hk_int_step never allocates (hk_integrator.h: "Never allocates";
  * integrators-ch14.md §7: fixed workspace, no heap).
  *
- * This executable defines malloc, calloc, realloc and free itself. They forward to glibc's
- * __libc_* entry points, so CMocka and the C library keep working, and count every call; the
- * calls made while the flag `armed` is set are counted apart. `armed` is set only around
+ * This executable defines malloc, calloc, realloc and free itself (tests/support/hk_heapwatch.c):
+ * they forward to the C library's allocator and count every call; the calls made while the
+ * flag `armed` is set are counted apart. `armed` is set only around
  * hk_int_step calls and nothing else (no CMocka call, no printing: those may allocate), for
  * every method and along every path of a step: analytic and difference Jacobians, Jacobian
  * reuse, the Dormand-Prince FSAL stage, Newton non-convergence, zero pivots, Stormer-Verlet,
- * and a 12-state chain for the LU with pivoting (24 x 24 for Radau IIA). On newlib (bare
- * metal) they forward to its _malloc_r family instead.
+ * and a 12-state chain for the LU with pivoting (24 x 24 for Radau IIA).
  *
  * Builds: double, float and fixed. Not under HK_SANITIZE: ASan replaces malloc itself
  * (tests/integrators/CMakeLists.txt).
@@ -18,49 +17,11 @@
 
 #include "int_common.h"
 
-/* ---- the allocator hooks ---- */
+#include "hk_heapwatch.h"
 
-#ifdef __NEWLIB__
-/* newlib (bare metal): malloc, calloc, realloc and free are wrappers around the reentrant
- * _malloc_r family (stdlib.h), so defining them here replaces newlib's */
-#define libc_malloc(size) _malloc_r(_REENT, (size))
-#define libc_calloc(n, size) _calloc_r(_REENT, (n), (size))
-#define libc_realloc(p, size) _realloc_r(_REENT, (p), (size))
-#define libc_free(p) _free_r(_REENT, (p))
-#else
-extern void *__libc_malloc(size_t size);
-extern void *__libc_calloc(size_t n, size_t size);
-extern void *__libc_realloc(void *p, size_t size);
-extern void __libc_free(void *p);
-#define libc_malloc __libc_malloc
-#define libc_calloc __libc_calloc
-#define libc_realloc __libc_realloc
-#define libc_free __libc_free
-#endif
-
-static volatile int armed;
-static volatile unsigned long armed_calls, total_calls;
-
-static void count(void) {
-  total_calls++;
-  if (armed) armed_calls++;
-}
-void *malloc(size_t size) {
-  count();
-  return libc_malloc(size);
-}
-void *calloc(size_t n, size_t size) {
-  count();
-  return libc_calloc(n, size);
-}
-void *realloc(void *p, size_t size) {
-  count();
-  return libc_realloc(p, size);
-}
-void free(void *p) {
-  count();
-  libc_free(p);
-}
+#define armed hk_heap_armed
+#define armed_calls hk_heap_armed_calls
+#define total_calls hk_heap_total_calls
 
 /* the hooks are live: a malloc through a pointer the compiler cannot see through is counted */
 static void test_hooks_are_live(void **state) {
