@@ -1,11 +1,6 @@
 # 32-bit ARM Linux, hard float (Debian gcc-arm-linux-gnueabihf: armv7-a+fp); tests under qemu-arm.
-set(CMAKE_SYSTEM_NAME Linux)
-set(CMAKE_SYSTEM_PROCESSOR arm)
-set(CMAKE_C_COMPILER arm-linux-gnueabihf-gcc)
-
-set(CMAKE_CROSSCOMPILING_EMULATOR qemu-arm;-L;/usr/arm-linux-gnueabihf)
-set(CMAKE_FIND_ROOT_PATH /usr/arm-linux-gnueabihf)
-set(CMAKE_FIND_ROOT_PATH_MODE_PROGRAM NEVER)
-set(CMAKE_FIND_ROOT_PATH_MODE_LIBRARY ONLY)
-set(CMAKE_FIND_ROOT_PATH_MODE_INCLUDE ONLY)
-set(HK_TARGET "armhf-linux" CACHE STRING "")
+set(HK_LX_TRIPLE arm-linux-gnueabihf)
+set(HK_LX_PROCESSOR arm)
+set(HK_LX_QEMU qemu-arm)
+set(HK_TARGET armhf-linux)
+include(${CMAKE_CURRENT_LIST_DIR}/linux-cross.cmake)

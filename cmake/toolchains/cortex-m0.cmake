@@ -1,27 +1,9 @@
-# Cortex-M0 bare metal (Debian gcc-arm-none-eabi, newlib with rdimon semihosting): ARMv6-M,
-# no FPU, soft-float ABI. Tests run under qemu-system-arm -M mps2-an385 (a Cortex-M3 with 4 MB
-# of RAM: it runs ARMv6-M code, and QEMU's only Cortex-M0 board, the microbit, has 16 KB)
-# through ports/baremetal/qemu-run.sh; the port is ports/baremetal/.
-set(CMAKE_SYSTEM_NAME Generic)
-set(CMAKE_SYSTEM_PROCESSOR arm)
-set(CMAKE_C_COMPILER arm-none-eabi-gcc)
-set(CMAKE_CXX_COMPILER arm-none-eabi-g++) # for tests that enable C++
-# no linking without the port's start-up and linker script: configure checks compile only
-set(CMAKE_TRY_COMPILE_TARGET_TYPE STATIC_LIBRARY)
-
+# Cortex-M0 bare metal: ARMv6-M, no FPU, soft-float ABI, the fixed-point scalar (the
+# cortex-m0-double preset sets double). Tests run under qemu-system-arm -M mps2-an385 (a
+# Cortex-M3 with 4 MB of RAM: it runs ARMv6-M code, and QEMU's only Cortex-M0 board, the
+# microbit, has 16 KB).
 set(HK_BM_CPU_FLAGS "-mcpu=cortex-m0 -mthumb -mfloat-abi=soft")
-set(CMAKE_C_FLAGS_INIT "${HK_BM_CPU_FLAGS} -ffunction-sections -fdata-sections")
-set(CMAKE_CXX_FLAGS_INIT "${HK_BM_CPU_FLAGS} -ffunction-sections -fdata-sections")
-set(CMAKE_EXE_LINKER_FLAGS_INIT "--specs=rdimon.specs -Wl,--gc-sections")
-
-get_filename_component(HK_BM_PORT_DIR ${CMAKE_CURRENT_LIST_DIR}/../../ports/baremetal ABSOLUTE)
-set(CMAKE_CROSSCOMPILING_EMULATOR ${HK_BM_PORT_DIR}/qemu-run.sh;mps2-an385)
-set(CMAKE_FIND_ROOT_PATH_MODE_PROGRAM NEVER)
-set(CMAKE_FIND_ROOT_PATH_MODE_LIBRARY ONLY)
-set(CMAKE_FIND_ROOT_PATH_MODE_INCLUDE ONLY)
-
-set(HK_TARGET "cortex-m0" CACHE STRING "")
-# defaults for this target (a preset or -D overrides them: cortex-m0-double sets double): no
-# FPU, so the fixed-point scalar; the desktop tools (hilkit, bench) are host programs
-set(HK_SCALAR "fixed" CACHE STRING "scalar build: double, float or fixed")
-set(HK_BUILD_TOOLS OFF CACHE BOOL "build the desktop tools (hilkit, bench)")
+set(HK_BM_MACHINE mps2-an385)
+set(HK_TARGET cortex-m0)
+set(HK_BM_SCALAR fixed)
+include(${CMAKE_CURRENT_LIST_DIR}/arm-none-eabi.cmake)
