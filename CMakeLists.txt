@@ -21,6 +21,14 @@ endif()
 
 include(cmake/hk_options.cmake)
 
+# host double builds: C++17 and Eigen 3 for the tests that check linearisations against Eigen
+# (tools/deps.sh installs libeigen3-dev); never on the embedded path
+if(HK_BUILD_TESTS AND NOT CMAKE_CROSSCOMPILING AND HK_SCALAR STREQUAL "double")
+  enable_language(CXX)
+  find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+  set(HK_HAVE_EIGEN ON)
+endif()
+
 enable_testing()
 
 add_subdirectory(kernel)

@@ -45,3 +45,18 @@ function(hk_add_test name)
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "CMOCKA_MESSAGE_OUTPUT=stdout" TIMEOUT 600)
 endfunction()
+
+# hk_add_eigen_test(NAME SOURCES src.cpp... [LIBS lib...])
+# A C++17 CMocka test linking Eigen 3: host double builds only (linearisation checks).
+function(hk_add_eigen_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  if(NOT HK_HAVE_EIGEN)
+    return()
+  endif()
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE hk_models hk_kernel hk_options hk_testutil Eigen3::Eigen
+    ${CMOCKA_LIBRARIES} ${T_LIBS} m)
+  target_include_directories(${name} PRIVATE ${CMOCKA_INCLUDE_DIRS})
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "CMOCKA_MESSAGE_OUTPUT=stdout" TIMEOUT 600)
+endfunction()

@@ -59,3 +59,7 @@ int hk_var_find(const hk_var *t, int n, const char *name) {
     if (strcmp(t[i].name, name) == 0) return i;
   return -1;
 }
+
+double hk_model_xscale(const hk_model_class *cls, const void *inst, int i) {
+  return cls->xscale ? cls->xscale(inst, i) : cls->x[i].scale;
+}

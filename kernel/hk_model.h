@@ -8,7 +8,10 @@
  * Numbers: parameters arrive in SI units as double and init turns them, once and off the
  * real-time path, into the per-unit coefficients (hk_real) that the step functions use.
  * Signals and states are per-unit: each declares its `scale`, the SI value of 1.0 (its base);
- * connected signals must share scale and unit (checked at init).
+ * connected signals must share scale and unit (checked at init). A state whose natural base
+ * depends on the parameters (a bristle deflection in units of F_s/sigma_0, a current in units
+ * of the stall current) declares it through the optional xscale function instead; its metadata
+ * range is then in those per-unit units.
  *
  * Models are time-invariant: a time-varying excitation enters as an input.
  * For compile-time composition (hilkit compose) a model's header also defines
@@ -71,6 +74,8 @@ typedef void (*hk_update_fn)(const void *inst, hk_real *x, int32_t *d, const hk_
 typedef void (*hk_project_fn)(const void *inst, hk_real *x);
 /** Stored energy in joules (double: diagnostics only, never on the step path). */
 typedef double (*hk_energy_fn)(const void *inst, const hk_real *x, const int32_t *d);
+/** SI value of 1.0 per-unit of state i when it derives from the parameters (e.g. F_s/sigma_0). */
+typedef double (*hk_xscale_fn)(const void *inst, int i);
 
 /** A model class: constant, shared by all instances. */
 typedef struct hk_model_class {
@@ -91,6 +96,7 @@ typedef struct hk_model_class {
   hk_update_fn update;         /**< optional */
   hk_project_fn project;       /**< optional */
   hk_energy_fn energy;         /**< optional */
+  hk_xscale_fn xscale;         /**< optional: parameter-derived state bases (else x[i].scale) */
 } hk_model_class;
 
 #if HK_MODEL_MAX_INPUTS > 32
@@ -102,6 +108,9 @@ hk_status hk_model_check_params(const hk_model_class *cls, const double *p, hk_m
 
 /** Check that a class descriptor is consistent (counts, tables, required functions). */
 hk_status hk_model_check_class(const hk_model_class *cls, hk_msg *msg);
+
+/** SI value of 1.0 per-unit of state i of an initialised instance (xscale, else x[i].scale). */
+double hk_model_xscale(const hk_model_class *cls, const void *inst, int i);
 
 /** Index of the variable called name in table t[n], or -1. */
 int hk_var_find(const hk_var *t, int n, const char *name);

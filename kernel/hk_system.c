@@ -264,10 +264,11 @@ hk_status hk_sys_set_initial(hk_system *s, const char *state, double value_si) {
   if (i < 0) FAIL(HK_ENOTFOUND, "initial value: no state called %s", state);
   int m = model_of_state(s, i);
   const hk_var *v = &s->m[m].cls->x[i - s->m[m].x0];
-  double pu = value_si / v->scale;
+  double sc = hk_model_xscale(s->m[m].cls, s->m[m].data, i - s->m[m].x0);
+  double pu = value_si / sc;
   if (!(pu >= v->min && pu <= v->max))
     FAIL(HK_EINVAL, "initial value of %s = %g %s: outside its range [%g, %g]", state, value_si, v->unit,
-         v->min * v->scale, v->max * v->scale);
+         v->min * sc, v->max * sc);
   s->X_init[i] = hk_acc_of(hk_from_double(pu));
   if (s->ready) hk_sys_reset(s);
   return HK_OK;

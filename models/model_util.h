@@ -17,4 +17,31 @@ static inline hk_status hk_coef_check(hk_real *out, double v, const char *what, 
   return HK_OK;
 }
 
+/* ---- wrapped angles (catalogue §0.2 item 7) -------------------------------------------- */
+
+/** Angle states are kept in turns (scale 2*pi rad) within [-0.5, 0.5), with the whole turns in
+ *  an integer discrete state: subtracting one turn is exact in every build, so nothing grows
+ *  without bound and no resolution is lost as a shaft keeps turning. Call from the model's
+ *  update (once per accepted step); one wrap per step covers |speed| < 0.5/h turns/s. The turn
+ *  count saturates at +-INT32_MAX (and counts the saturation). */
+static inline void hk_wrap_turns(hk_real *theta, int32_t *rev) {
+  if (hk_ge(*theta, HK_R(0.5))) {
+    *theta = hk_sub(*theta, HK_R(1));
+    if (*rev < INT32_MAX) (*rev)++;
+    else hk_num_counters.saturations++;
+  } else if (hk_lt(*theta, HK_R(-0.5))) {
+    *theta = hk_add(*theta, HK_R(1));
+    if (*rev > -INT32_MAX) (*rev)--;
+    else hk_num_counters.saturations++;
+  }
+}
+
+/** Total angle in radians of a wrapped angle state (diagnostics and tests; double). */
+static inline double hk_turns_to_rad(hk_real theta, int32_t rev) {
+  return 6.283185307179586 * ((double)rev + hk_to_double(theta));
+}
+
+/** The 2*pi rad scale of an angle state held in turns. */
+#define HK_TURN 6.283185307179586
+
 #endif

@@ -5,9 +5,9 @@ else()
   pkg_check_modules(CMOCKA REQUIRED cmocka)
 endif()
 
-add_library(hk_testutil STATIC support/hk_test.c)
+add_library(hk_testutil STATIC support/hk_test.c support/hk_mtest.c)
 target_include_directories(hk_testutil PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support ${CMOCKA_INCLUDE_DIRS})
-target_link_libraries(hk_testutil PUBLIC hk_kernel hk_options)
+target_link_libraries(hk_testutil PUBLIC hk_kernel hk_models hk_options)
 
 # bare-metal targets: the port every test executable links (hk_add_test), and its own tests
 if(HK_TARGET MATCHES "^cortex-")

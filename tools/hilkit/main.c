@@ -73,7 +73,7 @@ static void write_row(FILE *f, hk_system *s) {
   for (int q = 0; q < s->nx; q++) {
     int m = 0;
     while (m + 1 < s->nm && s->m[m + 1].x0 <= q) m++;
-    double scale = s->m[m].cls->x[q - s->m[m].x0].scale;
+    double scale = hk_model_xscale(s->m[m].cls, s->m[m].data, q - s->m[m].x0);
     fprintf(f, ",%.17g", hk_to_double(hk_sys_state(s, q)) * scale);
   }
   for (int o = 0; o < s->n_ext_out; o++)
