@@ -76,6 +76,11 @@ typedef void (*hk_project_fn)(const void *inst, hk_real *x);
 typedef double (*hk_energy_fn)(const void *inst, const hk_real *x, const int32_t *d);
 /** SI value of 1.0 per-unit of state i when it derives from the parameters (e.g. F_s/sigma_0). */
 typedef double (*hk_xscale_fn)(const void *inst, int i);
+/** The system's step h [s], given once after init (and after each parameter change), for
+ *  models whose update advances part of their state exactly over one step (an exponential
+ *  update of a mode far too fast to integrate, a sampler counting steps). Refuse with a
+ *  message when the model cannot work at this step. */
+typedef hk_status (*hk_setstep_fn)(void *inst, double h, hk_msg *msg);
 
 /** A model class: constant, shared by all instances. */
 typedef struct hk_model_class {
@@ -97,6 +102,7 @@ typedef struct hk_model_class {
   hk_project_fn project;       /**< optional */
   hk_energy_fn energy;         /**< optional */
   hk_xscale_fn xscale;         /**< optional: parameter-derived state bases (else x[i].scale) */
+  hk_setstep_fn set_step;      /**< optional: told the step h at finalize */
 } hk_model_class;
 
 #if HK_MODEL_MAX_INPUTS > 32

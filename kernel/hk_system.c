@@ -476,6 +476,13 @@ hk_status hk_sys_finalize(hk_system *s, hk_method m, double h, double t0, const 
   s->ode.kind = s->kind;
   st = hk_int_check(&s->integ, &s->ode, &s->msg);
   if (st != HK_OK) return st;
+  for (int i = 0; i < s->nm; i++) {
+    const hk_inst *in = &s->m[i];
+    hk_msg why;
+    why.text[0] = 0;
+    if (in->cls->set_step && (st = in->cls->set_step(in->data, h, &why)) != HK_OK)
+      FAIL(st, "%s: %s", in->name, why.text);
+  }
   s->h = h;
   s->t0 = t0;
   s->policy = policy;
@@ -533,6 +540,7 @@ hk_status hk_sys_param_request(hk_system *s, int p, double value) {
   m.text[0] = 0;
   hk_status st = hk_model_check_params(in->cls, pp, &m);
   if (st == HK_OK) st = in->cls->init(s->stage, pp, &m);
+  if (st == HK_OK && in->cls->set_step) st = in->cls->set_step(s->stage, s->h, &m);
   if (st != HK_OK) FAIL(st, "%s: %s", in->name, m.text);
   s->stage_pidx = p;
   s->stage_pval = value;
