@@ -8,8 +8,10 @@
 
 /** Write a header defining NAME (the models' coefficients, inputs, constants), NAME_from_system,
  *  NAME_f (the right-hand side with the models wired in the system's evaluation order),
- *  NAME_ode and NAME_rk4. plant names the source in the banner. Returns 0, or -1 when a model
- *  class lacks the header/cname that composition needs. */
+ *  NAME_ode, NAME_update (the discrete updates and projections hk_sys_step2 runs after each
+ *  step; call it after every hk_int_step on NAME_ode) and NAME_rk4 (the step and the update).
+ *  plant names the source in the banner. Returns 0, or -1 when a model class lacks the
+ *  header/cname that composition needs. */
 int hk_compose_write(FILE *f, const hk_system *s, const char *plant, const char *name);
 
 #endif
