@@ -1,11 +1,26 @@
-/* dc_motor.c - seed §3.3 (E5). */
+/* dc_motor.c - seed §3.3 (E5), and the per-unit armature shared by E18 and E19. */
 #include "motors/dc_motor.h"
 
-#include "model_util.h"
+hk_status hk_dc_armature_init(hk_dc_armature *a, double r_a, double l_a, double k, double j_m, double u_b,
+                              hk_msg *msg) {
+  double ib = u_b / r_a, wb = u_b / k, ta = l_a / r_a, tm = j_m * r_a / (k * k);
+  hk_status st = hk_coef_check(&a->c_u, 1 / (u_b * ta), "1/(U_n T_a)", msg);
+  if (st == HK_OK) st = hk_coef_check(&a->a_e, 1 / ta, "1/T_a = R_a/L_a", msg);
+  if (st == HK_OK) st = hk_coef_check(&a->a_m, 1 / tm, "1/T_m = K^2/(J_m R_a)", msg);
+  if (st == HK_OK) st = hk_coef_check(&a->c_l, 1 / (j_m * wb), "1/(J_m w_b)", msg);
+  if (st == HK_OK) st = hk_coef_check(&a->c_th, wb / HK_TURN, "w_b/(2 pi)", msg);
+  if (st == HK_OK) st = hk_coef_check(&a->i_b, ib, "I_b = U_n/R_a", msg);
+  if (st == HK_OK) st = hk_coef_check(&a->w_b, wb, "w_b = U_n/K", msg);
+  if (st == HK_OK) st = hk_coef_check(&a->t_b, k * ib, "T_b = K U_n/R_a", msg);
+  a->ib = ib;
+  a->wb = wb;
+  return st;
+}
 
 static const hk_var xs[] = {
-    {"i_a", "A", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"w_m", "rad/s", -1e4, 1e4, 0, 1, HK_X_OTHER},
+    {"i_a", "A", -100, 100, 0, 1, HK_X_OTHER},     /* per-unit of I_b (xscale) */
+    {"w_m", "rad/s", -100, 100, 0, 1, HK_X_OTHER}, /* per-unit of w_b (xscale) */
+    {"theta_m", "rad", -1, 1, 0, HK_TURN, HK_X_OTHER},
 };
 static const hk_var us[] = {
     {"u_a", "V", -1e4, 1e4, 0, 1, HK_X_OTHER},
@@ -14,6 +29,8 @@ static const hk_var us[] = {
 static const hk_var ys[] = {
     {"i_a", "A", -1e4, 1e4, 0, 1, HK_X_OTHER},
     {"w_m", "rad/s", -1e4, 1e4, 0, 1, HK_X_OTHER},
+    {"theta_m", "rad", -0.5, 0.5, 0, HK_TURN, HK_X_OTHER},
+    {"T", "N m", -1e4, 1e4, 0, 1, HK_X_OTHER},
 };
 /* nominal values: the servo4 reference plant of ANCHORS.md */
 static const hk_var ps[] = {
@@ -22,16 +39,14 @@ static const hk_var ps[] = {
     {"K", "N m/A", 1e-9, 1e3, 0.05, 1, HK_X_OTHER},
     {"J_m", "kg m^2", 1e-12, 1e6, 1e-4, 1, HK_X_OTHER},
     {"B_m", "N m s/rad", 0, 1e6, 0, 1, HK_X_OTHER},
+    {"U_n", "V", 1e-3, 1e6, 12.0, 1, HK_X_OTHER},
 };
+static const char *const dn[] = {"theta_m_rev"};
 
 static hk_status init(void *inst, const double *p, hk_msg *msg) {
   hk_dc_motor *m = inst;
-  hk_status st = hk_coef_check(&m->r_l, p[0] / p[1], "R_a/L_a", msg);
-  if (st == HK_OK) st = hk_coef_check(&m->k_l, p[2] / p[1], "K/L_a", msg);
-  if (st == HK_OK) st = hk_coef_check(&m->inv_l, 1 / p[1], "1/L_a", msg);
-  if (st == HK_OK) st = hk_coef_check(&m->k_j, p[2] / p[3], "K/J_m", msg);
+  hk_status st = hk_dc_armature_init(&m->a, p[0], p[1], p[2], p[3], p[5], msg);
   if (st == HK_OK) st = hk_coef_check(&m->b_j, p[4] / p[3], "B_m/J_m", msg);
-  if (st == HK_OK) st = hk_coef_check(&m->inv_j, 1 / p[3], "1/J_m", msg);
   m->l = p[1];
   m->j = p[3];
   return st;
@@ -48,20 +63,34 @@ static void derivs(const void *inst, const hk_real *x, const int32_t *d, const h
 static void partials(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *fx,
                      hk_real *fu, hk_real *yx, hk_real *yu) {
   const hk_dc_motor *m = inst;
+  const hk_real z = HK_R(0);
   (void)x, (void)d, (void)u;
-  fx[0] = hk_neg(m->r_l), fx[1] = hk_neg(m->k_l);
-  fx[2] = m->k_j, fx[3] = hk_neg(m->b_j);
-  fu[0] = m->inv_l, fu[1] = HK_R(0);
-  fu[2] = HK_R(0), fu[3] = hk_neg(m->inv_j);
-  yx[0] = HK_R(1), yx[1] = HK_R(0), yx[2] = HK_R(0), yx[3] = HK_R(1);
-  for (int i = 0; i < 4; i++) yu[i] = HK_R(0);
+  fx[0] = hk_neg(m->a.a_e), fx[1] = hk_neg(m->a.a_e), fx[2] = z;
+  fx[3] = m->a.a_m, fx[4] = hk_neg(m->b_j), fx[5] = z;
+  fx[6] = z, fx[7] = m->a.c_th, fx[8] = z;
+  fu[0] = m->a.c_u, fu[1] = z;
+  fu[2] = z, fu[3] = hk_neg(m->a.c_l);
+  fu[4] = z, fu[5] = z;
+  for (int i = 0; i < 12; i++) yx[i] = z;
+  yx[0] = m->a.i_b, yx[4] = m->a.w_b, yx[8] = HK_R(1), yx[9] = m->a.t_b;
+  for (int i = 0; i < 8; i++) yu[i] = z;
+}
+
+static void update(const void *inst, hk_real *x, int32_t *d, const hk_real *u) {
+  (void)inst, (void)u;
+  hk_dc_motor_wrap(x, d);
 }
 
 static double energy(const void *inst, const hk_real *x, const int32_t *d) {
   const hk_dc_motor *m = inst;
   (void)d;
-  double i = hk_to_double(x[0]), w = hk_to_double(x[1]);
+  double i = m->a.ib * hk_to_double(x[0]), w = m->a.wb * hk_to_double(x[1]);
   return 0.5 * m->l * i * i + 0.5 * m->j * w * w;
+}
+
+static double xscale(const void *inst, int i) {
+  const hk_dc_motor *m = inst;
+  return i == 0 ? m->a.ib : i == 1 ? m->a.wb : HK_TURN;
 }
 
 const hk_model_class hk_dc_motor_class = {
@@ -69,12 +98,15 @@ const hk_model_class hk_dc_motor_class = {
     .section = "§3.3 (E5)",
     .header = "motors/dc_motor.h",
     .cname = "dc_motor",
-    .nx = 2, .nu = 2, .ny = 2, .np = 5, .nd = 0,
+    .nx = 3, .nu = 2, .ny = 4, .np = 6, .nd = 1,
     .x = xs, .u = us, .y = ys, .p = ps,
+    .d_names = dn,
     .size = sizeof(hk_dc_motor),
     .init = init,
     .outputs = outputs,
     .derivs = derivs,
     .partials = partials,
+    .update = update,
     .energy = energy,
+    .xscale = xscale,
 };

@@ -2,7 +2,7 @@
 #include "plants/servo4.h"
 
 static hk_status build_with(hk_system *s, double l_a) {
-  double pm[5] = {1.0, l_a, 0.05, 1e-4, 0.0};
+  double pm[6] = {1.0, l_a, 0.05, 1e-4, 0.0, 12.0};
   /* instances live in the system's own arena: any number of servo4 systems can coexist */
   hk_status st = hk_sys_add(s, &hk_dc_motor_class, "motor", NULL, 0, pm);
   if (st == HK_OK) st = hk_sys_add(s, &hk_elastic_shaft_class, "shaft", NULL, 0, NULL);
@@ -16,6 +16,7 @@ static hk_status build_with(hk_system *s, double l_a) {
   if (st == HK_OK) st = hk_sys_output(s, "w_m", "motor.w_m");
   if (st == HK_OK) st = hk_sys_output(s, "w_L", "load.w");
   if (st == HK_OK) st = hk_sys_output(s, "T_shaft", "shaft.T");
+  if (st == HK_OK) st = hk_sys_output(s, "theta_m", "motor.theta_m");
   return st;
 }
 
@@ -25,7 +26,7 @@ static hk_status build_stiff(hk_system *s) { return build_with(s, 1e-5); }
 static void defaults(hk_system *s) { hk_sys_set_input(s, hk_sys_find_input(s, "u_a"), HK_R(12)); }
 
 #define SERVO_DOUBLE HK_ALL_METHODS & ~HK_M(HK_VERLET)
-/* fixed point: explicit methods only; the Jacobian entry K_s/J_m = 5e5 1/s^2 is beyond
+/* fixed point: explicit methods only; the Jacobian entry K_s/J_L = 5e4 1/s^2 (load side) is beyond
  * Q15.16, so implicit methods need the time-scaled per-unit models of the model library */
 #define SERVO_FIXED (HK_M(HK_EULER) | HK_M(HK_HEUN) | HK_M(HK_MIDPOINT) | HK_M(HK_RK4) | HK_M(HK_DOPRI5))
 
@@ -34,13 +35,13 @@ const hk_plant hk_plant_servo4 = {
     {SERVO_DOUBLE, SERVO_DOUBLE, SERVO_FIXED}, HK_RK4, 1e-4, 2.0, build, defaults};
 
 /* L_a = 1e-5 puts the electrical pole at h*lambda = -10 for h = 1e-4: explicit methods diverge;
- * in the fixed build 1/L_a = 1e5 does not fit Q15.16, so it is a floating-point plant only */
+ * in the fixed build 1/T_a = R_a/L_a = 1e5 does not fit Q15.16, so it is a floating-point plant only */
 const hk_plant hk_plant_servo4_stiff = {
     "servo4_stiff", "servo4 with L_a = 1e-5 H: stiff electrical pole (h*lambda = -10 at h = 1e-4)",
     {SERVO_DOUBLE, SERVO_DOUBLE, 0}, HK_ROSENBROCK2, 1e-4, 0.5, build_stiff, defaults};
 
 hk_status hk_servo4_init(hk_servo4 *p, const double *pm, const double *ps, const double *pl, hk_msg *msg) {
-  static const double nm[5] = {1.0, 1e-3, 0.05, 1e-4, 0.0}, ns[2] = {50, 0.01}, nl[2] = {1e-3, 1e-3};
+  static const double nm[6] = {1.0, 1e-3, 0.05, 1e-4, 0.0, 12.0}, ns[2] = {50, 0.01}, nl[2] = {1e-3, 1e-3};
   const double *a = pm ? pm : nm, *b = ps ? ps : ns, *c = pl ? pl : nl;
   hk_status st = hk_model_check_params(&hk_dc_motor_class, a, msg);
   if (st == HK_OK) st = hk_dc_motor_class.init(&p->motor, a, msg);
@@ -49,5 +50,6 @@ hk_status hk_servo4_init(hk_servo4 *p, const double *pm, const double *ps, const
   if (st == HK_OK) st = hk_model_check_params(&hk_inertia_class, c, msg);
   if (st == HK_OK) st = hk_inertia_class.init(&p->load, c, msg);
   p->u_a = HK_R(12);
+  p->d[0] = 0;
   return st;
 }

@@ -53,9 +53,9 @@ static void test_servo4_ticked_equals_direct(void **state) {
     assert_int_equal(hk_sys_step(&direct), HK_OK);
   }
   check_same(&ticked, &direct);
-  assert_true(hk_to_double(hk_sys_state(&ticked, 1)) > 1); /* the motor turns */
+  assert_true(hk_to_double(hk_sys_state(&ticked, 1)) > 1e-2); /* the motor turns (w_m per-unit of 240 rad/s) */
   print_message("  servo4 rk4: %lu ticks at 10 kHz, %lu overruns, w_m = %.9g rad/s\n", (unsigned long)n,
-                (unsigned long)overruns, hk_to_double(hk_sys_state(&ticked, 1)));
+                (unsigned long)overruns, 240.0 * hk_to_double(hk_sys_state(&ticked, 1)));
 }
 
 /* every method msd supports in this build, ticked against direct */

@@ -14,7 +14,11 @@
 static hk_system sys;
 static hk_integrator it;
 
-static void compare(const hk_plant *p, void *c, hk_ode ode, void (*rk4)(void *, hk_integrator *, hk_acc *, hk_real *)) {
+typedef void (*step_fn)(void *, hk_integrator *, hk_acc *, hk_real *);
+
+/* rk4: the generated RK4 step (it includes the discrete updates); upd: the generated updates,
+ * run after every other method's hk_int_step as hk_sys_step2 runs them */
+static void compare(const hk_plant *p, void *c, int32_t *cd, hk_ode ode, step_fn rk4, step_fn upd) {
   int runs = 0;
   for (int m = 0; m < HK_METHOD_COUNT; m++) {
     if (!(hk_plant_methods(p) & HK_M(m))) continue;
@@ -26,24 +30,30 @@ static void compare(const hk_plant *p, void *c, hk_ode ode, void (*rk4)(void *, 
     hk_real x[HK_MAX_STATES];
     memcpy(X, sys.X, sizeof X);
     memcpy(x, sys.x, sizeof x);
+    memcpy(cd, sys.d, sizeof(int32_t) * (size_t)sys.nd);
     for (int i = 0; i < 3000; i++) {
       if (m == HK_RK4 && rk4)
         rk4(c, &it, HK_ACC_IS_REAL ? (hk_acc *)x : X, x);
-      else
+      else {
         hk_int_step(&it, &ode, HK_ACC_IS_REAL ? (hk_acc *)x : X, x);
+        upd(c, &it, HK_ACC_IS_REAL ? (hk_acc *)x : X, x);
+      }
       assert_int_equal(hk_sys_step2(&sys), HK_OK);
     }
     if (memcmp(x, sys.x, sizeof(hk_real) * (size_t)sys.nx) != 0) {
       print_error("plant %s, method %s: composed and run-time states differ\n", p->name, hk_method_name((hk_method)m));
       fail();
     }
+    assert_memory_equal(cd, sys.d, sizeof(int32_t) * (size_t)sys.nd);
     runs++;
   }
   assert_true(runs >= 5);
 }
 
 static void servo4_rk4(void *c, hk_integrator *i, hk_acc *X, hk_real *x) { hkgen_servo4_rk4(c, i, X, x); }
+static void servo4_upd(void *c, hk_integrator *i, hk_acc *X, hk_real *x) { hkgen_servo4_update(c, i, X, x); }
 static void msd_rk4(void *c, hk_integrator *i, hk_acc *X, hk_real *x) { hkgen_msd_rk4(c, i, X, x); }
+static void msd_upd(void *c, hk_integrator *i, hk_acc *X, hk_real *x) { hkgen_msd_update(c, i, X, x); }
 
 static void test_servo4_same_bits(void **state) {
   (void)state;
@@ -51,7 +61,8 @@ static void test_servo4_same_bits(void **state) {
   assert_int_equal(hk_plant_setup(&hk_plant_servo4, &sys, HK_RK4, 1e-4, NULL, HK_GUARD_STOP), HK_OK);
   hkgen_servo4_from_system(&c, &sys);
   hk_assert_close(hk_to_double(c.sig[hkgen_servo4_IN_u_a]), 12.0, 0);
-  compare(&hk_plant_servo4, &c, hkgen_servo4_ode(&c), servo4_rk4);
+  compare(&hk_plant_servo4, &c, c.d, hkgen_servo4_ode(&c), servo4_rk4, servo4_upd);
+  assert_true(c.d[0] > 0); /* the motor turned: its angle wrapped, whole turns counted */
 }
 
 static void test_msd_same_bits(void **state) {
@@ -59,7 +70,7 @@ static void test_msd_same_bits(void **state) {
   static hkgen_msd c;
   assert_int_equal(hk_plant_setup(&hk_plant_msd, &sys, HK_RK4, 1e-3, NULL, HK_GUARD_STOP), HK_OK);
   hkgen_msd_from_system(&c, &sys);
-  compare(&hk_plant_msd, &c, hkgen_msd_ode(&c), msd_rk4);
+  compare(&hk_plant_msd, &c, c.d, hkgen_msd_ode(&c), msd_rk4, msd_upd);
 }
 
 /* the generated servo4 and the hand-wired one in models/plants/servo4.h agree too */
@@ -72,16 +83,18 @@ static void test_generated_equals_handwired(void **state) {
   hkgen_servo4_from_system(&g, &sys);
   assert_int_equal(hk_servo4_init(&hw, NULL, NULL, NULL, &msg), HK_OK);
   static hk_integrator i1, i2;
-  assert_int_equal(hk_int_init(&i1, HK_RK4, 1e-4, 4, NULL, &msg), HK_OK);
-  assert_int_equal(hk_int_init(&i2, HK_RK4, 1e-4, 4, NULL, &msg), HK_OK);
-  hk_acc X1[4], X2[4];
-  hk_real x1[4], x2[4];
-  for (int q = 0; q < 4; q++) X1[q] = X2[q] = hk_acc_of(HK_R(0)), x1[q] = x2[q] = HK_R(0);
+  assert_int_equal(hk_int_init(&i1, HK_RK4, 1e-4, HK_SERVO4_NX, NULL, &msg), HK_OK);
+  assert_int_equal(hk_int_init(&i2, HK_RK4, 1e-4, HK_SERVO4_NX, NULL, &msg), HK_OK);
+  hk_acc X1[HK_SERVO4_NX], X2[HK_SERVO4_NX];
+  hk_real x1[HK_SERVO4_NX], x2[HK_SERVO4_NX];
+  for (int q = 0; q < HK_SERVO4_NX; q++) X1[q] = X2[q] = hk_acc_of(HK_R(0)), x1[q] = x2[q] = HK_R(0);
   for (int i = 0; i < 5000; i++) {
     hkgen_servo4_rk4(&g, &i1, HK_ACC_IS_REAL ? (hk_acc *)x1 : X1, x1);
     hk_servo4_rk4(&hw, &i2, HK_ACC_IS_REAL ? (hk_acc *)x2 : X2, x2);
   }
   assert_memory_equal(x1, x2, sizeof x1);
+  assert_int_equal(g.d[0], hw.d[0]);
+  assert_true(hw.d[0] > 0);
 }
 
 int main(void) {

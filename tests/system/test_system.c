@@ -272,7 +272,7 @@ static void test_two_systems_coexist(void **state) {
   (void)state;
   static hk_system a, b;
   assert_int_equal(hk_plant_setup(&hk_plant_servo4, &a, HK_RK4, 1e-4, NULL, HK_GUARD_STOP), HK_OK);
-  hk_real dx_before[4], dx_after[4];
+  hk_real dx_before[HK_MAX_STATES], dx_after[HK_MAX_STATES];
   hk_sys_rhs(&a, a.x, dx_before);
 #if HK_SCALAR != HK_SCALAR_FIXED
   assert_int_equal(hk_plant_setup(&hk_plant_servo4_stiff, &b, HK_RK4, 1e-4, NULL, HK_GUARD_STOP), HK_OK);
@@ -282,9 +282,9 @@ static void test_two_systems_coexist(void **state) {
   assert_int_equal(hk_sys_step(&b), HK_OK);
 #endif
   hk_sys_rhs(&a, a.x, dx_after);
-  assert_memory_equal(dx_before, dx_after, sizeof dx_before);
-  /* di/dt at rest = u/L_a = 12/1e-3 for a */
-  hk_assert_close(hk_to_double(dx_after[0]), 12000.0, HK_TOL(1e-9, 1e-3, 0.5));
+  assert_memory_equal(dx_before, dx_after, sizeof(hk_real) * (size_t)a.nx);
+  /* di/dt at rest = u/L_a = 12/1e-3 for a (the motor's current is per-unit of I_b = 12 A) */
+  hk_assert_close(hk_to_double(dx_after[0]) * 12.0, 12000.0, HK_TOL(1e-9, 1e-3, 0.5));
 }
 
 int main(void) {

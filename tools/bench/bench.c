@@ -113,9 +113,12 @@ static variant V[] = {
 
 /* ---- the objects stepped (static: the kernel's systems are large) ---- */
 
+/* servo4's state: x = [i_a*, w_m*, theta_m (turns), dtheta, w_L] and the motor's turn count */
+#define NX HK_SERVO4_NX
 typedef struct st4 {
-  hk_acc X[4];
-  hk_real x[4];
+  hk_acc X[NX];
+  hk_real x[NX];
+  int32_t rev;
 } st4;
 
 #if HK_ACC_IS_REAL
@@ -127,7 +130,8 @@ typedef struct st4 {
 #if HK_BENCH_HANDWRITTEN
 static hw_params hwp;
 #endif
-static hk_real hwx[4];
+static hk_real hwx[NX];
+static int32_t hwrev;
 static hk_servo4 sp;
 static hk_integrator itc;
 static hk_ode odec;
@@ -136,11 +140,21 @@ static hk_system sys; /* one at a time: servo4 and servo4_stiff share their mode
 static hk_msg msg;
 
 static void st4_zero(st4 *s) {
-  for (int q = 0; q < 4; q++) s->X[q] = hk_acc_of(HK_R(0)), s->x[q] = HK_R(0);
+  for (int q = 0; q < NX; q++) s->X[q] = hk_acc_of(HK_R(0)), s->x[q] = HK_R(0);
+  s->rev = 0;
+}
+
+/* hk_int_step on the system's ode leaves out step2's discrete update: do the motor's wrap
+ * (and the accumulator refresh) as step2 does, so the trajectory is the system's */
+static void sys_update(void) {
+  hk_dc_motor_wrap(sys.x, sys.d);
+  for (int q = 0; q < NX; q++)
+    if (!hk_eq(sys.x[q], hk_acc_real(sys.X[q]))) sys.X[q] = hk_acc_of(sys.x[q]);
+  hk_int_inputs_changed(&sys.integ);
 }
 
 static int servo_init(int stiff) {
-  double pm[5] = {1.0, stiff ? 1e-5 : 1e-3, 0.05, 1e-4, 0.0};
+  double pm[6] = {1.0, stiff ? 1e-5 : 1e-3, 0.05, 1e-4, 0.0, 12.0};
   return hk_servo4_init(&sp, pm, NULL, NULL, &msg) == HK_OK;
 }
 
@@ -156,20 +170,21 @@ static int prep(const variant *v) {
 #if HK_BENCH_HANDWRITTEN
     if (v->form == F_HW_FOLDED && v->stiff) return 0;
     hw_params_init(&hwp, v->stiff ? 1e-5 : 1e-3, H);
-    for (int q = 0; q < 4; q++) hwx[q] = HK_R(0);
+    for (int q = 0; q < NX; q++) hwx[q] = HK_R(0);
+    hwrev = 0;
     return 1;
 #else
     return 0;
 #endif
   case F_RK4_COMP:
-    if (!servo_init(v->stiff) || hk_int_init(&itc, HK_RK4, H, 4, NULL, &msg) != HK_OK) return 0;
+    if (!servo_init(v->stiff) || hk_int_init(&itc, HK_RK4, H, NX, NULL, &msg) != HK_OK) return 0;
     st4_zero(&cs);
     return 1;
   case F_COMP_INT:
     /* only where the plant supports the method in this build (the run-time form's rule) */
     if (!(hk_plant_methods(plant_of(v)) & HK_M(v->method))) return 0;
-    if (!servo_init(v->stiff) || hk_int_init(&itc, v->method, H, 4, &opts, &msg) != HK_OK) return 0;
-    odec = (hk_ode){&sp, 4, hk_servo4_f, v->jac ? bench_servo4_jac : NULL, NULL};
+    if (!servo_init(v->stiff) || hk_int_init(&itc, v->method, H, NX, &opts, &msg) != HK_OK) return 0;
+    odec = (hk_ode){&sp, NX, hk_servo4_f, v->jac ? bench_servo4_jac : NULL, NULL};
     if (hk_int_check(&itc, &odec, &msg) != HK_OK) return 0;
     st4_zero(&cs);
     return 1;
@@ -187,22 +202,28 @@ static void run(const variant *v, long n) {
   switch (v->form) {
   case F_HW_STRUCT:
 #if HK_BENCH_HANDWRITTEN
-    for (long i = 0; i < n; i++) hw_rk4_struct(&hwp, hwx);
+    for (long i = 0; i < n; i++) hw_rk4_struct(&hwp, hwx, &hwrev);
 #endif
     break;
   case F_HW_FOLDED:
 #if HK_BENCH_HANDWRITTEN
-    for (long i = 0; i < n; i++) hw_rk4_folded(hwx);
+    for (long i = 0; i < n; i++) hw_rk4_folded(hwx, &hwrev);
 #endif
     break;
   case F_RK4_COMP:
     for (long i = 0; i < n; i++) bench_rk4_composed(&sp, &itc, ACC(cs), cs.x);
     break;
   case F_COMP_INT:
-    for (long i = 0; i < n; i++) hk_int_step(&itc, &odec, ACC(cs), cs.x);
+    for (long i = 0; i < n; i++) {
+      hk_int_step(&itc, &odec, ACC(cs), cs.x);
+      hk_servo4_update(&sp, &itc, ACC(cs), cs.x);
+    }
     break;
   case F_SYS_INT:
-    for (long i = 0; i < n; i++) hk_int_step(&sys.integ, &sys.ode, sys.X, sys.x);
+    for (long i = 0; i < n; i++) {
+      hk_int_step(&sys.integ, &sys.ode, sys.X, sys.x);
+      sys_update();
+    }
     break;
   case F_SYS_STEP2:
     for (long i = 0; i < n; i++) hk_sys_step2(&sys);
@@ -217,14 +238,16 @@ static void run(const variant *v, long n) {
 static st4 state_of(const variant *v) {
   st4 s;
   st4_zero(&s);
-  for (int q = 0; q < 4; q++) {
+  for (int q = 0; q < NX; q++) {
     switch (v->form) {
     case F_HW_STRUCT:
-    case F_HW_FOLDED: s.x[q] = hwx[q], s.X[q] = hk_acc_of(hwx[q]); break;
+    case F_HW_FOLDED: s.x[q] = hwx[q], s.X[q] = hk_acc_of(hwx[q]), s.rev = hwrev; break;
     case F_RK4_COMP:
-    case F_COMP_INT: s.x[q] = cs.x[q], s.X[q] = HK_ACC_IS_REAL ? hk_acc_of(cs.x[q]) : cs.X[q]; break;
+    case F_COMP_INT:
+      s.x[q] = cs.x[q], s.X[q] = HK_ACC_IS_REAL ? hk_acc_of(cs.x[q]) : cs.X[q], s.rev = sp.d[0];
+      break;
     default:
-      s.x[q] = sys.x[q], s.X[q] = sys.X[q];
+      s.x[q] = sys.x[q], s.X[q] = sys.X[q], s.rev = sys.d[0];
       /* the floating builds integrate the view alone: a bare hk_int_step(.., sys.X, sys.x)
        * leaves the system's master copy X for hk_sys_step2 to refresh */
       if (HK_ACC_IS_REAL && v->form == F_SYS_INT) s.X[q] = hk_acc_of(sys.x[q]);
@@ -251,8 +274,9 @@ static double dabs(double a) { return a < 0 ? -a : a; }
 
 static double max_rel(const st4 *a, const st4 *b) {
   double m = 0;
-  for (int q = 0; q < 4; q++) {
+  for (int q = 0; q < NX; q++) {
     double x = hk_to_double(a->x[q]), y = hk_to_double(b->x[q]);
+    if (q == 2) x += a->rev, y += b->rev; /* the motor angle: whole turns plus the wrapped part */
     double d = dabs(x - y), s = dabs(y) > 1e-300 ? dabs(y) : 1e-300;
     if (!(d == d) || !(x - x == 0) || !(y - y == 0)) return 1.0 / 0.0;
     if (d / s > m && d > 0) m = d / s;
@@ -261,12 +285,17 @@ static double max_rel(const st4 *a, const st4 *b) {
 }
 
 static int bitwise(const st4 *a, const st4 *b) {
-  return memcmp(a->x, b->x, sizeof a->x) == 0 && memcmp(a->X, b->X, sizeof a->X) == 0;
+  return memcmp(a->x, b->x, sizeof a->x) == 0 && memcmp(a->X, b->X, sizeof a->X) == 0 && a->rev == b->rev;
 }
 
+/* SI values of the motor's per-unit states (the bases of the composed plant's motor) */
+static double ia_of(const st4 *s) { return hk_to_double(s->x[0]) * sp.motor.a.ib; }
+static double wm_of(const st4 *s) { return hk_to_double(s->x[1]) * sp.motor.a.wb; }
+
 static void print_state(const char *what, const st4 *s) {
-  printf("  %-28s i_a = %.9f A, w_m = %.9f rad/s, dtheta = %.9g rad, w_L = %.9f rad/s\n", what,
-         hk_to_double(s->x[0]), hk_to_double(s->x[1]), hk_to_double(s->x[2]), hk_to_double(s->x[3]));
+  printf("  %-28s i_a = %.9f A, w_m = %.9f rad/s, theta_m = %.9g rad, dtheta = %.9g rad, w_L = %.9f rad/s\n",
+         what, ia_of(s), wm_of(s), hk_turns_to_rad(s->x[2], s->rev), hk_to_double(s->x[3]),
+         hk_to_double(s->x[4]));
 }
 
 /* run id from x0 for n steps; 0 if not available in this build */
@@ -314,13 +343,13 @@ static void checks(void) {
     /* 20000 steps of differently rounded sums: a few ulp in double, more in float */
     expect(r < (HK_SCALAR == HK_SCALAR_DOUBLE ? 1e-12 : 1e-3), line);
   }
-  double w = hk_to_double(ref.x[1]);
+  double w = wm_of(&ref);
   snprintf(line, sizeof line, "w_m(2 s) = %.6f rad/s, %.3g%% from the steady state %.6f (mechanical time constant 0.31 s)",
            w, 100 * (w - W_SS) / W_SS, W_SS);
   expect(dabs(w - W_SS) / W_SS < 1e-2, line);
   if (trajectory("rk4_composed", 10 * n, &s)) {
-    w = hk_to_double(s.x[1]);
-    double ia = hk_to_double(s.x[0]);
+    w = wm_of(&s);
+    double ia = ia_of(&s);
     snprintf(line, sizeof line, "w_m(20 s) = %.6f rad/s (steady state %.6f), i_a(20 s) = %.6f A (%.6f)", w, W_SS,
              ia, I_SS);
     expect(dabs(w - W_SS) / W_SS < (HK_SCALAR == HK_SCALAR_DOUBLE ? 1e-9 : 1e-3) &&
@@ -329,18 +358,18 @@ static void checks(void) {
   }
 
   /* explicit RK4 on the stiff variant */
-  if (servo_init(1) && hk_int_init(&itc, HK_RK4, H, 4, NULL, &msg) == HK_OK) {
+  if (servo_init(1) && hk_int_init(&itc, HK_RK4, H, NX, NULL, &msg) == HK_OK) {
     st4_zero(&cs);
     long k = 0, big = -1, inf = -1;
     for (k = 1; k <= 100000 && inf < 0; k++) {
       bench_rk4_composed(&sp, &itc, ACC(cs), cs.x);
-      for (int q = 0; q < 4; q++) {
+      for (int q = 0; q < NX; q++) {
         double x = hk_to_double(cs.x[q]);
         if (big < 0 && !(dabs(x) <= 1e4)) big = k;
         if (!(x - x == 0)) inf = k;
       }
     }
-    printf("\nRK4 on servo4_stiff (L_a = 1e-5, h lambda = -10): a state leaves +-1e4 (the models' range) at "
+    printf("\nRK4 on servo4_stiff (L_a = 1e-5, h lambda = -10): a state leaves +-1e4 at "
            "step %ld, reaches Inf/NaN at step %ld\n", big, inf);
     expect(big > 0 && big < 100, "explicit RK4 diverges on the stiff variant");
   }
@@ -385,7 +414,7 @@ static void checks(void) {
     }
     snprintf(rid, sizeof rid, "%sros_jac", stiff ? "stiff_" : "");
     if (trajectory(rid, 10 * n, &s)) {
-      w = hk_to_double(s.x[1]);
+      w = wm_of(&s);
       snprintf(line, sizeof line, "%s: w_m(20 s) = %.6f rad/s (steady state %.6f)", rid, w, W_SS);
       expect(dabs(w - W_SS) / W_SS < (HK_SCALAR == HK_SCALAR_DOUBLE ? 1e-9 : 1e-3), line);
     }
@@ -532,7 +561,7 @@ int main(int argc, char **argv) {
       prep(v);
       run(v, n);
       st4 s = state_of(v);
-      printf("%s: %ld steps, w_m = %.9f\n", v->id, n, hk_to_double(s.x[1]));
+      printf("%s: %ld steps, w_m = %.9f\n", v->id, n, wm_of(&s));
       return sys_fault(v) ? 1 : 0;
     } else if (!strcmp(a, "--check")) {
       check_only = 1;

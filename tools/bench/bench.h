@@ -10,21 +10,23 @@
 /** The hand-written reference exists in the floating builds (it is plain C arithmetic). */
 #define HK_BENCH_HANDWRITTEN 1
 
-/** servo4 coefficients and step for the hand-written RK4 step, derived once from SI values. */
+/** servo4 coefficients and step for the hand-written RK4 step, derived once from SI values;
+ *  the motor in its per-unit form (dc_motor.h). */
 typedef struct hw_params {
-  hk_real inv_l_u, r_l, k_l; /* u_a/L_a, R_a/L_a, K/L_a */
-  hk_real k_j, inv_j;        /* K/J_m, 1/J_m */
-  hk_real k_s, d_s;          /* shaft */
-  hk_real inv_jl, b_jl;      /* 1/J_L, B_L/J_L */
-  hk_real h2, h, h6;         /* h/2, h, h/6 */
+  hk_real cu_u, a_e, a_m;  /* u_a/(U_n T_a), 1/T_a, 1/T_m */
+  hk_real c_l, c_th, w_b;  /* 1/(J_m w_b), w_b/(2 pi), w_b */
+  hk_real k_s, d_s;        /* shaft */
+  hk_real inv_jl, b_jl;    /* 1/J_L, B_L/J_L */
+  hk_real h2, h, h6;       /* h/2, h, h/6 */
 } hw_params;
 
 /** Fill p for servo4 with armature inductance l_a (1e-3 nominal, 1e-5 stiff) and step h. */
 void hw_params_init(hw_params *p, double l_a, double h);
-/** One classic RK4 step of servo4, one function, parameters read from p. */
-void hw_rk4_struct(const hw_params *p, hk_real *x);
+/** One classic RK4 step of servo4 (5 states) and the angle wrap (turn count in *rev), one
+ *  function, parameters read from p. */
+void hw_rk4_struct(const hw_params *p, hk_real *x, int32_t *rev);
 /** The same with every parameter a literal constant (nominal servo4, h = 1e-4). */
-void hw_rk4_folded(hk_real *x);
+void hw_rk4_folded(hk_real *x, int32_t *rev);
 #else
 #define HK_BENCH_HANDWRITTEN 0
 #endif
@@ -32,10 +34,7 @@ void hw_rk4_folded(hk_real *x);
 /** (b) the kernel's compile-time composed RK4 step: hk_servo4_rk4 and nothing else. */
 void bench_rk4_composed(hk_servo4 *p, hk_integrator *it, hk_acc *X, hk_real *x);
 
-#if HK_ACC_IS_REAL
-#endif
-
-/** Analytic Jacobian of the composed servo4 (ctx: hk_servo4), row-major 4 x 4. */
+/** Analytic Jacobian of the composed servo4 (ctx: hk_servo4), row-major 5 x 5. */
 void bench_servo4_jac(void *ctx, const hk_real *x, hk_real *jac);
 
 #endif

@@ -5,7 +5,7 @@
  *   1  RK4, run-time system (hk_sys_step: outputs, step, guard)
  *   2  Rosenbrock (rosenbrock2), composed ODE with an analytic Jacobian, LU every step
  *   3  Rosenbrock, run-time system (chain-rule Jacobian), LU every step
- * Rosenbrock phases are empty in the fixed build (servo4's K_s/J_m = 5e5 exceeds Q15.16).
+ * Rosenbrock phases are empty in the fixed build (servo4's K_s/J_L = 5e4 exceeds Q15.16).
  * Exit status 0 when every form ran and stayed finite. */
 #include <stdint.h>
 
@@ -21,37 +21,22 @@ static hk_system sys;
 static hk_servo4 comp;
 static hk_integrator integ;
 
-#if HK_SCALAR != HK_SCALAR_FIXED
-/* servo4's Jacobian, written out (seed §3.5) */
-static void servo4_jac(void *ctx, const hk_real *x, hk_real *j) {
-  const hk_servo4 *p = ctx;
-  (void)x;
-  for (int i = 0; i < 16; i++) j[i] = HK_R(0);
-  j[0] = hk_neg(p->motor.r_l), j[1] = hk_neg(p->motor.k_l);
-  j[4] = p->motor.k_j, j[5] = hk_neg(hk_add(p->motor.b_j, hk_mul(p->motor.inv_j, p->shaft.d)));
-  j[6] = hk_neg(hk_mul(p->motor.inv_j, p->shaft.k)), j[7] = hk_mul(p->motor.inv_j, p->shaft.d);
-  j[9] = HK_R(1), j[11] = HK_R(-1);
-  j[13] = hk_mul(p->load.inv_j, p->shaft.d), j[14] = hk_mul(p->load.inv_j, p->shaft.k);
-  j[15] = hk_neg(hk_add(p->load.b_j, hk_mul(p->load.inv_j, p->shaft.d)));
-}
-#endif
-
 static int finite4(const hk_real *x) {
-  for (int q = 0; q < 4; q++)
+  for (int q = 0; q < HK_SERVO4_NX; q++)
     if (!hk_isfinite(x[q])) return 0;
   return 1;
 }
 
 int main(void) {
   hk_msg msg;
-  hk_acc X[4];
-  hk_real x[4];
+  hk_acc X[HK_SERVO4_NX];
+  hk_real x[HK_SERVO4_NX];
   int ok = 1;
 
   /* phase 0: composed RK4 */
-  if (hk_servo4_init(&comp, 0, 0, 0, &msg) != HK_OK || hk_int_init(&integ, HK_RK4, 1e-4, 4, 0, &msg) != HK_OK)
+  if (hk_servo4_init(&comp, 0, 0, 0, &msg) != HK_OK || hk_int_init(&integ, HK_RK4, 1e-4, HK_SERVO4_NX, 0, &msg) != HK_OK)
     return 2;
-  for (int q = 0; q < 4; q++) X[q] = hk_acc_of(HK_R(0)), x[q] = HK_R(0);
+  for (int q = 0; q < HK_SERVO4_NX; q++) X[q] = hk_acc_of(HK_R(0)), x[q] = HK_R(0);
   hk_fw_phase();
   for (int i = 0; i < STEPS; i++) {
     hk_fw_mark();
@@ -71,13 +56,14 @@ int main(void) {
 
 #if HK_SCALAR != HK_SCALAR_FIXED
   /* phase 2: composed Rosenbrock, analytic Jacobian */
-  if (hk_int_init(&integ, HK_ROSENBROCK2, 1e-4, 4, 0, &msg) != HK_OK) return 4;
-  hk_ode ode = {&comp, 4, hk_servo4_f, servo4_jac, 0};
-  for (int q = 0; q < 4; q++) x[q] = HK_R(0);
+  if (hk_int_init(&integ, HK_ROSENBROCK2, 1e-4, HK_SERVO4_NX, 0, &msg) != HK_OK) return 4;
+  hk_ode ode = {&comp, HK_SERVO4_NX, hk_servo4_f, hk_servo4_jac, 0};
+  for (int q = 0; q < HK_SERVO4_NX; q++) x[q] = HK_R(0);
   hk_fw_phase();
   for (int i = 0; i < STEPS; i++) {
     hk_fw_mark();
     ok &= hk_int_step(&integ, &ode, HK_ACC_IS_REAL ? (hk_acc *)x : X, x) == 0;
+    hk_servo4_update(&comp, &integ, HK_ACC_IS_REAL ? (hk_acc *)x : X, x);
   }
   hk_fw_mark();
   ok &= finite4(x);

@@ -10,5 +10,5 @@ int main(void) {
   if (hk_plant_setup(&hk_plant_servo4, &sys, HK_RK4, 1e-4, 0, HK_GUARD_STOP) != HK_OK) return 255;
   for (int i = 0; i < 1000; i++)
     if (hk_sys_step(&sys) != HK_OK) return 254;
-  return hk_to_int(hk_sys_state(&sys, 1));
+  return hk_to_int(hk_sys_get_output(&sys, hk_sys_find_output(&sys, "w_m")));
 }
