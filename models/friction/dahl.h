@@ -1,0 +1,48 @@
+/* dahl.h - Dahl dynamic friction (Dahl 1968), velocity in, force out.
+ *
+ * Seed §5.3.2-5.3.3 (catalogue F4), eqs (5.32)-(5.40), alpha = 1 (5.33), in time (5.35):
+ *   dF/dt = sigma (v - |v| F/F_c) = sigma |v|/F_c (F_c sgn v - F),   F_ss = F_c sgn v (5.34).
+ * Rate independent: F is a function of the travelled path, F = F_c (1 - e^{-sigma x/F_c}) from
+ * rest in forward motion (5.38). The seed renames sigma to sigma_0 in §5.3.3 (erratum 42).
+ * State Fd = F* = F/F_c [-], base F_c [N] (xscale), |F*| <= 1 is invariant (table range [-2, 2]).
+ * Input v [m/s]; output F [N] (no feedthrough). Rotational class hk_dahl_rot_class: rad/s,
+ * N m, sigma in N m/rad. Parameters sigma, F_c. Stored energy F^2/(2 sigma) with
+ * dV/dt = F v - F^2 |v|/F_c <= F v (5.40): passive.
+ * Only alpha = 1: the general exponent (5.32) would need a logarithm, which hk_math lacks.
+ * Hazards: the pole sigma |v|/F_c grows with speed (stiff at speed: use HK_ROSENBROCK2 or an
+ * implicit method, or keep h sigma |v|/F_c < 2.7 with RK4). A mass under an oscillatory force
+ * below F_c drifts (line 7255): use Karnopp (F3) or elasto-plastic (F7) where sticking matters.
+ * Fixed point: k = sigma/F_c [1/m] is split into two factors k_hi k_lo, k_hi a power of two
+ * near sqrt(k) (exact scaling of v), so sigma/F_c up to ~1e9 fits; d(F*)/dt ~ 2 k |v| must stay
+ * below 32767.
+ */
+#ifndef HK_DAHL_H
+#define HK_DAHL_H
+
+#include "hk_model.h"
+#include "hk_real.h"
+
+/** Coefficients derived at init. */
+typedef struct hk_dahl {
+  hk_real k_hi, k_lo, fc; /* sigma/F_c = k_hi k_lo; F_c */
+  double fc_si, sigma;    /* SI: the state base and the energy */
+} hk_dahl;
+
+/** Translational class: v [m/s] in, F [N] out. */
+extern const hk_model_class hk_dahl_class;
+/** Rotational class: w [rad/s] in, T [N m] out. */
+extern const hk_model_class hk_dahl_rot_class;
+
+/** Outputs, uniform signature (hilkit compose). */
+static inline void hk_dahl_y(const hk_dahl *p, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *y) {
+  (void)d, (void)u;
+  y[0] = hk_mul(p->fc, x[0]);
+}
+/** Derivatives, uniform signature (hilkit compose): d(F*)/dt = k (v - |v| F*), (5.35). */
+static inline void hk_dahl_dx(const hk_dahl *p, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *dx) {
+  (void)d;
+  hk_real vk = hk_mul(p->k_hi, u[0]);
+  dx[0] = hk_mul(p->k_lo, hk_msub(vk, hk_abs(vk), x[0]));
+}
+
+#endif
