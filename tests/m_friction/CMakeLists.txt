@@ -2,3 +2,4 @@
 add_library(fric_testutil STATIC fric_test.c)
 target_link_libraries(fric_testutil PUBLIC hk_testutil hk_models hk_kernel hk_options)
 hk_add_test(test_fric_map SOURCES test_fric_map.c BUILDS double float fixed)
+hk_add_test(test_fric_dahl SOURCES test_fric_dahl.c BUILDS double float fixed LIBS fric_testutil)
