@@ -1,0 +1,47 @@
+/* ac_supply.h - rotating stator voltage vector: the excitation of an AC machine plant.
+ *
+ * Models are time-invariant (hk_model.h), so a sinusoidal supply enters as a model with a
+ * state: the phase phi of the voltage vector, in turns, d phi/dt = f, and
+ *   u_a = U cos(2 pi phi),  u_b = U sin(2 pi phi),
+ * the stator-frame complex vector u^s = U e^{j 2 pi phi} of seed §3.9 (3.292) (catalogue E20):
+ * balanced phase voltages of amplitude U_ph give U = 1.5 U_ph with the book's
+ * u^s = u_1 + u_2 e^{j gamma} + u_3 e^{j 2 gamma}. Feeds hk_induction_motor (E21).
+ * State phi [rad, scale 2 pi: turns] in [-0.5, 0.5), whole turns in d[0] (hk_wrap_turns:
+ * |f| < 0.5/h). Inputs U [V] (amplitude of the voltage vector), f [Hz] (negative: reversed
+ * rotation); a V/f ramp, if wanted, is the plant's choice of U(t), f(t). Outputs u_a, u_b [V]
+ * (U feeds through), phi [rad, turns]. No parameters; the initial phase is the state's initial
+ * value. Fixed point: d phi/dt = f needs no coefficient, the phase keeps 1.5e-5 turn (1e-4 rad)
+ * in Q15.16, so the outputs are within 1e-4 U of exact.
+ */
+#ifndef HK_AC_SUPPLY_H
+#define HK_AC_SUPPLY_H
+
+#include "hk_math.h"
+#include "hk_model.h"
+
+/** No coefficients: the instance holds nothing. */
+typedef struct hk_ac_supply {
+  char unused;
+} hk_ac_supply;
+
+/** The class descriptor: state phi (turns), d[0] turns; inputs U, f; outputs u_a, u_b, phi. */
+extern const hk_model_class hk_ac_supply_class;
+
+/** Outputs, uniform signature; u = (U, f). */
+static inline void hk_ac_supply_y(const hk_ac_supply *p, const hk_real *x, const int32_t *d, const hk_real *u,
+                                  hk_real *y) {
+  (void)p, (void)d;
+  hk_real a = hk_mul(HK_R(6.283185307179586), x[0]);
+  y[0] = hk_mul(u[0], hk_cos(a));
+  y[1] = hk_mul(u[0], hk_sin(a));
+  y[2] = x[0];
+}
+
+/** Derivative, uniform signature: d phi/dt = f [turns/s]. */
+static inline void hk_ac_supply_dx(const hk_ac_supply *p, const hk_real *x, const int32_t *d, const hk_real *u,
+                                   hk_real *dx) {
+  (void)p, (void)x, (void)d;
+  dx[0] = u[1];
+}
+
+#endif
