@@ -1,0 +1,56 @@
+/* mech_common.h - what the mechanical-model tests (catalogue §1-2: E1-E3, E7-E9) share:
+ * a discrete energy balance over a system, SI views of states, and two small test-only
+ * models (a translational spring-damper and a PD controller). Allocates nothing. */
+#ifndef MECH_COMMON_H
+#define MECH_COMMON_H
+
+#include <stdio.h>
+
+#include "hk_model.h"
+#include "hk_mtest.h"
+#include "hk_system.h"
+
+/** State i of a finalized system in SI (per-unit value times its model's base). */
+double mm_x(const hk_system *s, int i);
+
+/** Set the external inputs from SI values u[n_ext_in]. */
+void mm_set_inputs(hk_system *s, const double *u);
+
+/** Inputs (SI, external-input order) at time t. */
+typedef void (*mm_input_fn)(double t, double *u, void *ctx);
+/** Net power into the stored energy [W] (supplied minus dissipated) at the system's current
+ *  state with the inputs u held over the step. */
+typedef double (*mm_power_fn)(const hk_system *s, const double *u, void *ctx);
+
+/** Discrete energy balance over nsteps of a finalized system (catalogue §7 recipe): inputs
+ *  sampled at each step start and held (ZOH), the net power integrated by the trapezoidal rule
+ *  over each step with the held input. Returns the residual dE - W [J]; *work gets W and
+ *  *de the change of hk_sys_energy. */
+double mm_balance(hk_system *s, int nsteps, mm_input_fn input, mm_power_fn power, void *ctx, double *work,
+                  double *de);
+
+/** One-model balance at h and h/2 (2 nsteps) of scenario sc with Heun (order 2): returns the
+ *  residual ratio r(h)/r(h/2) and stores r(h) in *r1 and a scale of the energy flows
+ *  (max of |W|, |dE|) in *scale. */
+double mm_balance_ratio(const hk_mt_scenario *sc, mm_power_fn power, void *ctx, double *r1, double *scale);
+
+/** Test-only translational spring-damper between two velocities: state dx [m], inputs v_a,
+ *  v_b [m/s], output F = k dx + c (v_a - v_b) [N] (on b; reaction on a). Params k, c. */
+extern const hk_model_class mm_tspring_class;
+/** Storage of mm_tspring_class. */
+typedef struct mm_tspring {
+  hk_real k, c;
+  double k_si;
+} mm_tspring;
+
+/** Test-only PD controller (3.113): state theta [rad] (the angle it integrates), input w
+ *  [rad/s], output T = -K_p theta - K_d w [N m] (feeds through from w). Energy K_p theta^2/2,
+ *  the "mechanical analog" spring of Example 45 (3.114). Params K_p, K_d. */
+extern const hk_model_class mm_pd_class;
+/** Storage of mm_pd_class. */
+typedef struct mm_pd {
+  hk_real kp, kd;
+  double kp_si;
+} mm_pd;
+
+#endif
