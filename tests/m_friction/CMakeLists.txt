@@ -4,3 +4,4 @@ target_link_libraries(fric_testutil PUBLIC hk_testutil hk_models hk_kernel hk_op
 hk_add_test(test_fric_map SOURCES test_fric_map.c BUILDS double float fixed)
 hk_add_test(test_fric_dahl SOURCES test_fric_dahl.c BUILDS double float fixed LIBS fric_testutil)
 hk_add_test(test_fric_lugre SOURCES test_fric_lugre.c BUILDS double float fixed LIBS fric_testutil)
+hk_add_test(test_fric_karnopp SOURCES test_fric_karnopp.c BUILDS double float fixed LIBS fric_testutil)
