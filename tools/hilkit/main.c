@@ -2,11 +2,22 @@
  *
  *   hilkit run PLANT [--method M] [--h SECONDS] [--t SECONDS] [--every N] [--out FILE]
  *   hilkit list
+ *   hilkit describe PLANT
  *   hilkit compose PLANT [--name NAME] [--out FILE]
  *   hilkit --help
  *
  * CSV: a header line "t,<state names>,<output names>" then one row every N steps, values in
  * SI units (per-unit values times their scale), %.17g so that a reader gets the exact doubles.
+ *
+ * describe: the plant set up with its default method and step, then one line per state,
+ * discrete state, model input, model output and parameter, each starting with its dotted
+ * name (model.name) and giving unit, SI range, nominal and the value in force:
+ *   states:     min/max = per-unit range x the state's base (hk_model_xscale), initial value;
+ *   inputs:     metadata range x the signal scale, the value routed to it and its source
+ *               ("input NAME" external, "constant", or the "model.output" it is connected to);
+ *   outputs:    metadata range x the signal scale, the value at the initial state, "output
+ *               NAME" where published;
+ *   parameters: the class table's range and nominal, the value in force.
  */
 #include <errno.h>
 #include <stdio.h>
@@ -26,6 +37,8 @@ static void usage(FILE *f) {
           "usage:\n"
           "  hilkit run PLANT [options]   run a built-in plant, write CSV\n"
           "  hilkit list                  list the built-in plants and methods\n"
+          "  hilkit describe PLANT        every state, input, output and parameter of a plant:\n"
+          "                               unit, SI range, nominal and value in force\n"
           "  hilkit compose PLANT         write the plant's compile-time composed step (C header)\n"
           "                               [--name NAME] [--out FILE]\n"
           "  hilkit --help                this text\n"
@@ -63,6 +76,153 @@ static int cmd_list(void) {
     for (int k = 0; k < HK_METHOD_COUNT; k++)
       if (m & HK_M(k)) printf(" %s", hk_method_name((hk_method)k));
     printf("\n");
+  }
+  printf("hilkit describe PLANT: its states, inputs, outputs and parameters\n");
+  return 0;
+}
+
+/* ---- describe ---- */
+
+static int model_of_sig(const hk_system *s, int sig, int *out) {
+  int m = s->sig_model[sig];
+  if (m < 0) return -1;
+  *out = sig - s->m[m].y0;
+  return m;
+}
+
+static void source_of(const hk_system *s, int sig, char *buf, size_t len) {
+  int o = 0, m = model_of_sig(s, sig, &o);
+  if (m >= 0) {
+    snprintf(buf, len, "%s.%s", s->m[m].name, s->m[m].cls->y[o].name);
+    return;
+  }
+  for (int e = 0; e < s->n_ext_in; e++)
+    if (s->ext_in_sig[e] == sig) {
+      snprintf(buf, len, "input %s", s->ext_in_name[e]);
+      return;
+    }
+  snprintf(buf, len, "constant");
+}
+
+static void dotted(char *buf, size_t len, const char *model, const char *name) {
+  snprintf(buf, len, "%s.%s", model, name);
+}
+
+static int cmd_describe(int argc, char **argv) {
+  if (argc < 1) {
+    fprintf(stderr, "hilkit describe: name a plant (hilkit list shows them)\n");
+    return 2;
+  }
+  const hk_plant *p = hk_plant_find(argv[0]);
+  if (!p) {
+    fprintf(stderr, "hilkit describe: no plant called '%s' (hilkit list shows them)\n", argv[0]);
+    return 2;
+  }
+  if (argc > 1) {
+    fprintf(stderr, "hilkit describe: unexpected argument %s\n", argv[1]);
+    return 2;
+  }
+  hk_status st = hk_plant_setup(p, &sys, p->method, p->h, NULL, HK_GUARD_STOP);
+  if (st != HK_OK) {
+    fprintf(stderr, "hilkit describe: %s: %s\n", hk_status_name(st), sys.msg.text);
+    return 1;
+  }
+  const hk_system *s = &sys;
+  char nm[2 * HK_MAX_NAME + 2], src[2 * HK_MAX_NAME + 16];
+  printf("plant %s: %s\n", p->name, p->doc);
+  printf("default method %s, h = %g s, t = %g s (%s build); methods:", hk_method_name(p->method), p->h, p->t_end,
+         HK_SCALAR_NAME);
+  uint32_t ms = hk_plant_methods(p);
+  for (int k = 0; k < HK_METHOD_COUNT; k++)
+    if (ms & HK_M(k)) printf(" %s", hk_method_name((hk_method)k));
+  printf("\n%d models, %d states, %d discrete states, %d model inputs, %d signals, %d parameters\n", s->nm, s->nx,
+         s->nd, s->nin, s->nsig, s->np);
+
+  printf("\nmodels:\n");
+  for (int i = 0; i < s->nm; i++) {
+    const hk_model_class *c = s->m[i].cls;
+    printf("  %-20s %-16s %s%s%s\n", s->m[i].name, c->name, c->section ? c->section : "",
+           c->header ? "  models/" : "", c->header ? c->header : "");
+  }
+
+  printf("\nstates (SI: per-unit range x base):\n  %-24s %-10s %12s %12s %12s %12s %12s\n", "name", "unit", "min",
+         "max", "nominal", "initial", "base");
+  for (int i = 0; i < s->nm; i++) {
+    const hk_model_class *c = s->m[i].cls;
+    for (int k = 0; k < c->nx; k++) {
+      const hk_var *v = &c->x[k];
+      double b = hk_model_xscale(c, s->m[i].data, k);
+      dotted(nm, sizeof nm, s->m[i].name, v->name);
+      printf("  %-24s %-10s %12.6g %12.6g %12.6g %12.6g %12.6g\n", nm, v->unit, v->min * b, v->max * b,
+             v->nominal * b, hk_to_double(hk_sys_state(s, s->m[i].x0 + k)) * b, b);
+    }
+  }
+
+  if (s->nd > 0) {
+    printf("\ndiscrete states (int32, decided once per step in update):\n  %-24s %12s\n", "name", "initial");
+    for (int i = 0; i < s->nm; i++) {
+      const hk_model_class *c = s->m[i].cls;
+      for (int k = 0; k < c->nd; k++) {
+        dotted(nm, sizeof nm, s->m[i].name, c->d_names ? c->d_names[k] : "?");
+        printf("  %-24s %12ld\n", nm, (long)s->d[s->m[i].d0 + k]);
+      }
+    }
+  }
+
+  printf("\ninputs (SI: range x scale):\n  %-24s %-10s %12s %12s %12s %12s %10s  %s\n", "name", "unit", "min", "max",
+         "nominal", "value", "scale", "source");
+  for (int i = 0; i < s->nm; i++) {
+    const hk_model_class *c = s->m[i].cls;
+    for (int k = 0; k < c->nu; k++) {
+      const hk_var *v = &c->u[k];
+      int sig = s->u_src[s->m[i].u0 + k];
+      dotted(nm, sizeof nm, s->m[i].name, v->name);
+      source_of(s, sig, src, sizeof src);
+      printf("  %-24s %-10s %12.6g %12.6g %12.6g %12.6g %10.6g  <- %s\n", nm, v->unit, v->min * v->scale,
+             v->max * v->scale, v->nominal * v->scale, hk_to_double(s->sig[sig]) * s->sig_scale[sig], v->scale, src);
+    }
+  }
+
+  printf("\noutputs (SI: range x scale; value at the initial state):\n  %-24s %-10s %12s %12s %12s %12s %10s  %s\n",
+         "name", "unit", "min", "max", "nominal", "value", "scale", "published as");
+  for (int i = 0; i < s->nm; i++) {
+    const hk_model_class *c = s->m[i].cls;
+    for (int k = 0; k < c->ny; k++) {
+      const hk_var *v = &c->y[k];
+      int sig = s->m[i].y0 + k, len = 0;
+      dotted(nm, sizeof nm, s->m[i].name, v->name);
+      src[0] = 0;
+      for (int e = 0; e < s->n_ext_out; e++)
+        if (s->ext_out_sig[e] == sig && len < (int)sizeof src - HK_MAX_NAME - 10)
+          len += snprintf(src + len, sizeof src - (size_t)len, "%soutput %s", len ? ", " : "", s->ext_out_name[e]);
+      printf("  %-24s %-10s %12.6g %12.6g %12.6g %12.6g %10.6g  %s\n", nm, v->unit, v->min * v->scale,
+             v->max * v->scale, v->nominal * v->scale, hk_to_double(s->sig[sig]) * s->sig_scale[sig], v->scale,
+             len ? src : "-");
+    }
+  }
+
+  printf("\nparameters (SI):\n  %-24s %-10s %12s %12s %12s %12s\n", "name", "unit", "min", "max", "nominal",
+         "value");
+  for (int i = 0; i < s->nm; i++) {
+    const hk_model_class *c = s->m[i].cls;
+    for (int k = 0; k < c->np; k++) {
+      const hk_var *v = &c->p[k];
+      dotted(nm, sizeof nm, s->m[i].name, v->name);
+      printf("  %-24s %-10s %12.6g %12.6g %12.6g %12.6g\n", nm, v->unit, v->min, v->max, v->nominal,
+             s->p[s->m[i].p0 + k]);
+    }
+  }
+
+  printf("\nexternal inputs:\n");
+  for (int e = 0; e < s->n_ext_in; e++) {
+    int sig = s->ext_in_sig[e];
+    printf("  %-24s = %.6g %s\n", s->ext_in_name[e], hk_to_double(s->sig[sig]) * s->sig_scale[sig],
+           s->sig_unit[sig]);
+  }
+  printf("external outputs:\n");
+  for (int e = 0; e < s->n_ext_out; e++) {
+    source_of(s, s->ext_out_sig[e], src, sizeof src);
+    printf("  %-24s <- %s [%s]\n", s->ext_out_name[e], src, s->sig_unit[s->ext_out_sig[e]]);
   }
   return 0;
 }
@@ -217,6 +377,7 @@ int main(int argc, char **argv) {
   }
   if (!strcmp(argv[1], "run")) return cmd_run(argc - 2, argv + 2);
   if (!strcmp(argv[1], "list")) return cmd_list();
+  if (!strcmp(argv[1], "describe")) return cmd_describe(argc - 2, argv + 2);
   if (!strcmp(argv[1], "compose")) return cmd_compose(argc - 2, argv + 2);
   fprintf(stderr, "hilkit: unknown command '%s' (hilkit --help)\n", argv[1]);
   return 2;
