@@ -1,0 +1,59 @@
+/* voice_coil.h - voice coil actuator (loudspeaker), voltage and external force inputs.
+ *
+ * Seed §3.7.10 (catalogue E15), eqs (3.197)-(3.201):
+ *   lambda = L i + K_e x (3.197), F = K_e i, e = K_e x' (3.199),
+ *   m x'' + b x' + k x = K_e i + F_e (3.200, with the external force F_e added),
+ *   L di/dt = -R i - K_e x' + u (3.201).
+ * Transfer function x/u = K_e/((L s + R)(m s^2 + b s + k) + K_e^2 s), static gain K_e/(R k).
+ * Per-unit, with the rated voltage U_r (a scaling parameter only); xp, vp, ip are the states:
+ *   i = i_b ip, i_b = U_r/R;  x = x_b xp, x_b = K_e i_b/k (the static deflection at U_r);
+ *   x' = v_b vp, v_b = w_n x_b, w_n = sqrt(k/m):
+ *   d(xp)/dt = w_n vp,  d(vp)/dt = w_n (ip - xp) - (b/m) vp + F_e/(m v_b),
+ *   d(ip)/dt = u/(L i_b) - (R/L) ip - (K_e v_b/(L i_b)) vp,
+ * so |xp|, |ip| <= 1 statically at |u| <= U_r (ranges +-1e3 for the guard).
+ * States xp [base x_b m], vp [base v_b m/s], ip [base i_b A]; inputs u [V], F_e [N];
+ * outputs x [m], i [A], F [N] (the coil force K_e i).
+ * Energy W = L i^2/2 + m (x')^2/2 + k x^2/2, dW/dt = u i - R i^2 - b (x')^2 + F_e x'.
+ * Hazards: the electrical pole R/L is far faster than sqrt(k/m) (stiff, like E5): RK4 with
+ * h <~ L/R, or rosenbrock2. Fixed point: R/L, 1/(L i_b), K_e v_b/(L i_b) must stay below 3e4
+ * (init refuses naming the coefficient): a coil with L/R below ~0.1 ms needs the float build.
+ */
+#ifndef HK_VOICE_COIL_H
+#define HK_VOICE_COIL_H
+
+#include "actuators/act_util.h"
+#include "hk_model.h"
+
+/** Coefficients derived at init. */
+typedef struct hk_voice_coil {
+  hk_real wn;     /* sqrt(k/m) */
+  hk_real b_m;    /* b/m */
+  hk_real inv_mv; /* 1/(m v_b) */
+  hk_real r_l;    /* R/L */
+  hk_real inv_li; /* 1/(L i_b) */
+  hk_real ke_l;   /* K_e v_b/(L i_b) */
+  hk_pu_gain x_out, i_out, f_out;
+  double m, k, l, xb, vb, ib; /* SI */
+} hk_voice_coil;
+
+/** The class descriptor. */
+extern const hk_model_class hk_voice_coil_class;
+
+/** Outputs, uniform signature (hilkit compose). */
+static inline void hk_voice_coil_y(const hk_voice_coil *p, const hk_real *x, const int32_t *d, const hk_real *u,
+                                   hk_real *y) {
+  (void)d, (void)u;
+  y[0] = hk_pu_gain_apply(p->x_out, x[0]);
+  y[1] = hk_pu_gain_apply(p->i_out, x[2]);
+  y[2] = hk_pu_gain_apply(p->f_out, x[2]);
+}
+/** Derivatives, uniform signature (hilkit compose). u = (u, F_e). */
+static inline void hk_voice_coil_dx(const hk_voice_coil *p, const hk_real *x, const int32_t *d, const hk_real *u,
+                                    hk_real *dx) {
+  (void)d;
+  dx[0] = hk_mul(p->wn, x[1]);
+  dx[1] = hk_madd(hk_msub(hk_mul(p->wn, hk_sub(x[2], x[0])), p->b_m, x[1]), p->inv_mv, u[1]);
+  dx[2] = hk_msub(hk_msub(hk_mul(p->inv_li, u[0]), p->r_l, x[2]), p->ke_l, x[1]);
+}
+
+#endif

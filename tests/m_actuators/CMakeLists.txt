@@ -1,0 +1,11 @@
+# electromechanical actuators: maglev (E14) and voice_coil (E15), seed §3.7.9-3.7.10
+# (the hand-stepping and energy helpers are shared with tests/m_backlash)
+set(BL_MT ${CMAKE_CURRENT_SOURCE_DIR}/../m_backlash/bl_mt.c)
+hk_add_test(m_actuators_maglev SOURCES test_maglev.c ${BL_MT} BUILDS double float fixed)
+hk_add_test(m_actuators_voice_coil SOURCES test_voice_coil.c ${BL_MT} BUILDS double float fixed)
+hk_add_eigen_test(m_actuators_eig SOURCES test_actuators_eig.cpp)
+foreach(t m_actuators_maglev m_actuators_voice_coil m_actuators_eig)
+  if(TARGET ${t})
+    target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../m_backlash)
+  endif()
+endforeach()
