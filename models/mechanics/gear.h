@@ -10,9 +10,15 @@
  *           applies to the gear, e.g. an elastic_shaft's T);
  *   outputs w_out = n w_in [rad/s], T_in = n T_out [N m] (the reaction torque on the input
  *           shaft: feed it to the motor's load torque T_L).
- * Both outputs feed through (w_out from w_in, T_in from T_out), so the two sides never form an
- * algebraic loop as long as one side ends in a state that is a speed (an inertia) and the
- * other in a state that gives a torque (a compliant coupling).
+ * Both outputs feed through (w_out from w_in, T_in from T_out, masks per output); no port-level
+ * loop arises as long as one side ends in a state that is a speed (an inertia) and the other
+ * in a state that gives a torque (a compliant coupling).
+ * Kernel limit (hk_sys_finalize orders models, not ports): when the output side is a coupling
+ * whose torque feeds through from the speed (elastic_shaft: the damper), one gear instance
+ * connected both ways is a model-level cycle gear -> shaft -> gear and is refused as an
+ * algebraic loop. Until the kernel orders outputs, use two instances with the same n: one
+ * carries the speed (w_in -> w_out, T_out held at 0), the other the torque (T_out -> T_in,
+ * w_in held at 0); tests/m_mech/test_mech_gear.c builds motor -> gear -> shaft -> load so.
  * Why no rigid gear between two inertias: the load speed would then be n times a state, not a
  * state of its own, and the two inertias merge into J_m + n^2 J_L (3.12) - a model of its own,
  * not a connection. The gear is therefore meant to sit between an inertia and a compliance

@@ -76,10 +76,11 @@ double mm_balance_ratio(const hk_mt_scenario *sc, mm_power_fn power, void *ctx, 
 
 /* ---- test-only models ---- */
 
+/* per-unit state: the spring force k dx [N] (base 1/k m), so a stiff coupling keeps resolution */
 static const hk_var ts_x[] = {{"dx", "m", -1e4, 1e4, 0, 1, HK_X_POS}};
 static const hk_var ts_u[] = {{"v_a", "m/s", -1e4, 1e4, 0, 1, HK_X_OTHER}, {"v_b", "m/s", -1e4, 1e4, 0, 1, HK_X_OTHER}};
 static const hk_var ts_y[] = {{"F", "N", -1e4, 1e4, 0, 1, HK_X_OTHER}};
-static const hk_var ts_p[] = {{"k", "N/m", 0, 1e9, 1e3, 1, HK_X_OTHER}, {"c", "N s/m", 0, 1e9, 10, 1, HK_X_OTHER}};
+static const hk_var ts_p[] = {{"k", "N/m", 1e-9, 1e9, 1e3, 1, HK_X_OTHER}, {"c", "N s/m", 0, 1e9, 10, 1, HK_X_OTHER}};
 static const uint32_t ts_feed[] = {0x3u};
 
 static hk_status ts_init(void *inst, const double *p, hk_msg *msg) {
@@ -92,17 +93,22 @@ static hk_status ts_init(void *inst, const double *p, hk_msg *msg) {
 static void ts_out(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *y) {
   const mm_tspring *m = inst;
   (void)d;
-  y[0] = hk_add(hk_mul(m->k, x[0]), hk_mul(m->c, hk_sub(u[0], u[1])));
+  y[0] = hk_add(x[0], hk_mul(m->c, hk_sub(u[0], u[1])));
 }
 static void ts_dx(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *dx) {
-  (void)inst, (void)x, (void)d;
-  dx[0] = hk_sub(u[0], u[1]);
+  const mm_tspring *m = inst;
+  (void)x, (void)d;
+  dx[0] = hk_mul(m->k, hk_sub(u[0], u[1]));
 }
 static double ts_energy(const void *inst, const hk_real *x, const int32_t *d) {
   const mm_tspring *m = inst;
   (void)d;
-  double q = hk_to_double(x[0]);
-  return 0.5 * m->k_si * q * q;
+  double f = hk_to_double(x[0]);
+  return 0.5 * f * f / m->k_si;
+}
+static double ts_xscale(const void *inst, int i) {
+  (void)i;
+  return 1 / ((const mm_tspring *)inst)->k_si;
 }
 
 const hk_model_class mm_tspring_class = {
@@ -110,6 +116,7 @@ const hk_model_class mm_tspring_class = {
     .nx = 1, .nu = 2, .ny = 1, .np = 2, .nd = 0,
     .x = ts_x, .u = ts_u, .y = ts_y, .p = ts_p, .feedthrough = ts_feed,
     .size = sizeof(mm_tspring), .init = ts_init, .outputs = ts_out, .derivs = ts_dx, .energy = ts_energy,
+    .xscale = ts_xscale,
 };
 
 static const hk_var pd_x[] = {{"theta", "rad", -1e4, 1e4, 0, 1, HK_X_POS}};

@@ -34,8 +34,9 @@ double mm_balance(hk_system *s, int nsteps, mm_input_fn input, mm_power_fn power
  *  (max of |W|, |dE|) in *scale. */
 double mm_balance_ratio(const hk_mt_scenario *sc, mm_power_fn power, void *ctx, double *r1, double *scale);
 
-/** Test-only translational spring-damper between two velocities: state dx [m], inputs v_a,
- *  v_b [m/s], output F = k dx + c (v_a - v_b) [N] (on b; reaction on a). Params k, c. */
+/** Test-only translational spring-damper between two velocities: state dx [m] (per-unit: the
+ *  spring force k dx, base 1/k), inputs v_a, v_b [m/s], output F = k dx + c (v_a - v_b) [N]
+ *  (on b; reaction on a). Params k > 0, c. */
 extern const hk_model_class mm_tspring_class;
 /** Storage of mm_tspring_class. */
 typedef struct mm_tspring {
