@@ -11,7 +11,10 @@
  * rotation); a V/f ramp, if wanted, is the plant's choice of U(t), f(t). Outputs u_a, u_b [V]
  * (U feeds through), phi [rad, turns]. No parameters; the initial phase is the state's initial
  * value. Fixed point: d phi/dt = f needs no coefficient, the phase keeps 1.5e-5 turn (1e-4 rad)
- * in Q15.16, so the outputs are within 1e-4 U of exact.
+ * in Q15.16, so the outputs are within 1e-4 U of exact; the frequency is exact up to the
+ * integrator's Q.32 step coefficients (h/6 at h = 1e-4: 3e-6 of itself). Float: the phase
+ * accumulates in float, each increment rounded to the ulp of a phase up to 0.5 turn (6e-8):
+ * measured 3e-4 rad of phase in 1 s at h = 1e-4, 60 Hz.
  */
 #ifndef HK_AC_SUPPLY_H
 #define HK_AC_SUPPLY_H

@@ -5,10 +5,11 @@
 
 /* ---- metadata: the electrical part first, so both classes share indices 0..3 / 0..6 ---- */
 
+/* per-unit states: their bases come from xscale (I_b, lambda_b); the scales here are the nominal ones */
 static const hk_var xs[] = {
-    {"i_a", "A", -1000, 1000, 0, 10, HK_X_OTHER},     /* base I_b (xscale) */
+    {"i_a", "A", -1000, 1000, 0, 10, HK_X_OTHER},
     {"i_b", "A", -1000, 1000, 0, 10, HK_X_OTHER},
-    {"lambda_a", "Wb", -100, 100, 0, 0.3183, HK_X_OTHER}, /* base lambda_b = U_b/w_b (xscale) */
+    {"lambda_a", "Wb", -100, 100, 0, 0.3183, HK_X_OTHER},
     {"lambda_b", "Wb", -100, 100, 0, 0.3183, HK_X_OTHER},
     {"w_m", "rad/s", -1e4, 1e4, 0, 1, HK_X_VEL},
     {"theta", "rad", -0.5, 0.5, 0, HK_TURN, HK_X_POS}, /* turns, whole turns in d[0] */
@@ -74,8 +75,10 @@ static hk_status init_common(hk_induction_motor *m, double rs, double rr, double
   double lamb = ub / wb;
   double lim = hk_to_double(HK_REAL_MAX) * 0.25, slope = ub / (sigma * ls * ib);
   if (!(slope <= lim)) {
-    hk_msgf(msg, "I_b = %g A: the rated inrush slope U_b/(sigma L_S I_b) = %g p.u./s leaves no headroom in the %s build "
-            "(limit %g): raise I_b or lower U_b", ib, slope, HK_SCALAR_NAME, lim);
+    hk_msgf(msg,
+            "I_b = %g A: the rated inrush slope U_b/(sigma L_S I_b) = %g p.u./s leaves no headroom in the %s "
+            "build (limit %g): raise I_b or lower U_b",
+            ib, slope, HK_SCALAR_NAME, lim);
     return HK_EINVAL;
   }
   hk_status st = hk_coef_check(&m->c_ii, (lr * lr * rs + mm * mm * rr) / (lr * lr * ls * sigma),

@@ -58,8 +58,13 @@
  * Hazards: stiff (transient stator time constant sigma L_S/(R_S + R_R M^2/L_R^2), ~5.7 ms for
  * the nominal machine, against tau_R = L_R/R_R ~ 0.1 s); the states are AC at the supply
  * frequency, so a fixed step accumulates phase error: use >= 50 steps per electrical period
- * (RK4 phase error ~ (w h)^5/120 per step). Recommended: rk4 or rosenbrock2 (analytic partials)
- * with h <= 1e-4 s at 50 Hz; dopri5/rk4 need |lambda h| < 2.8 for the fast pole.
+ * (RK4 phase error ~ (w h)^5/120 per step). Recommended: rk4 with h <= 1e-4 s at 50 Hz (the
+ * fast pole, -180 1/s for the nominal machine, is far inside rk4's |lambda h| < 2.8), or an
+ * implicit method on the analytic partials (trapezoid; rosenbrock2 in double and float only: in
+ * Q15.16 its product J k1 of the Jacobian (~1e3 1/s) and the stage slope (~1e3 p.u./s) saturates).
+ * Fixed-point accuracy: the rotation terms w_e lambda multiply each state's rounding (half an
+ * LSB, 7.6e-6 p.u.) by w_e, so steady-state torque and flux carry ~1e-3 relative error at 50 Hz
+ * (measured: the current-fed torque within 6.3e-4 N m of 0.354 N m).
  */
 #ifndef HK_INDUCTION_MOTOR_H
 #define HK_INDUCTION_MOTOR_H
@@ -104,8 +109,10 @@ static inline void hk_induction_motor_el_core(const hk_induction_motor *p, const
                                               hk_real u_b, hk_real w_m, hk_real *dx) {
   hk_real we = hk_muli(w_m, p->p);
   hk_real ra = hk_mul(we, x[3]), rb = hk_mul(we, x[2]); /* w_e lambda_b, w_e lambda_a */
-  dx[0] = hk_add(hk_sub(hk_mul(p->c_iu, u_a), hk_mul(p->c_ii, x[0])), hk_add(hk_mul(p->c_il, x[2]), hk_mul(p->c_iw, ra)));
-  dx[1] = hk_add(hk_sub(hk_mul(p->c_iu, u_b), hk_mul(p->c_ii, x[1])), hk_sub(hk_mul(p->c_il, x[3]), hk_mul(p->c_iw, rb)));
+  dx[0] = hk_add(hk_sub(hk_mul(p->c_iu, u_a), hk_mul(p->c_ii, x[0])),
+                 hk_add(hk_mul(p->c_il, x[2]), hk_mul(p->c_iw, ra)));
+  dx[1] = hk_add(hk_sub(hk_mul(p->c_iu, u_b), hk_mul(p->c_ii, x[1])),
+                 hk_sub(hk_mul(p->c_il, x[3]), hk_mul(p->c_iw, rb)));
   dx[2] = hk_sub(hk_sub(hk_mul(p->c_li, x[0]), hk_mul(p->c_ll, x[2])), ra);
   dx[3] = hk_add(hk_sub(hk_mul(p->c_li, x[1]), hk_mul(p->c_ll, x[3])), rb);
 }

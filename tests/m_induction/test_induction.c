@@ -9,7 +9,8 @@
  *   3. free acceleration at no load ends at synchronous speed w_s/p;
  *   5. the dq steady state (catalogue test 2): i_Sd = |lambda_R|/M, rho' - p w_m =
  *      (R_R/L_R) i_Sq/i_Sd, T = (2/3) p (M^2/L_R) i_Sd i_Sq;
- * plus the cross-build references, parameter refusals and analytic partials. The linearisation
+ * plus the electrical part with the shaft outside (the same trajectory as the whole motor), the
+ * cross-build references, parameter refusals and analytic partials. The linearisation
  * eigenvalues (test 4) are in test_induction_eig.cpp.
  */
 #include <math.h>
@@ -19,6 +20,7 @@
 #include "hk_mtest.h"
 #include "model_util.h"
 #include "motors/ac_supply.h"
+#include "mechanics/inertia.h"
 #include "motors/induction_motor.h"
 
 #include "ref/im_accel.h"
@@ -249,6 +251,40 @@ static void test_synchronous(void **state) {
   }
 }
 
+/* ---- the electrical part with the shaft outside ------------------------------------------ */
+
+/* supply -> electrical part -> inertia (E1) -> back to w_m: no algebraic loop (T depends on the
+ * states only), and the same trajectory as the whole motor with J_m = J, B_m = B */
+static void test_el_with_shaft(void **state) {
+  (void)state;
+  double p[11], q[9], ps[2] = {JM, 0.004};
+  motor_params(p, 2, ps[1]);
+  el_params(q, 2);
+  int n = HK_N(5000); /* 0.5 s of the start */
+  plant(&hk_induction_motor_class, p, 100.0, 50.0, 0.0, HK_RK4, 1e-4);
+  for (int k = 0; k < n; k++) step1(), step2();
+  step1();
+  double w_motor = sig("m.w_m"), i_motor = sig("m.i_a"), t_motor = sig("m.T");
+  hk_sys_clear(&S);
+  hk_status st = hk_sys_add(&S, &hk_ac_supply_class, "sup", NULL, 0, NULL);
+  if (st == HK_OK) st = hk_sys_add(&S, &hk_induction_motor_el_class, "m", NULL, 0, q);
+  if (st == HK_OK) st = hk_sys_add(&S, &hk_inertia_class, "shaft", NULL, 0, ps);
+  if (st == HK_OK) st = hk_sys_connect(&S, "sup.u_a", "m.u_a");
+  if (st == HK_OK) st = hk_sys_connect(&S, "sup.u_b", "m.u_b");
+  if (st == HK_OK) st = hk_sys_connect(&S, "m.T", "shaft.T");
+  if (st == HK_OK) st = hk_sys_connect(&S, "shaft.w", "m.w_m");
+  if (st == HK_OK) st = hk_sys_constant(&S, "sup.U", 100.0);
+  if (st == HK_OK) st = hk_sys_constant(&S, "sup.f", 50.0);
+  if (st == HK_OK) st = hk_sys_finalize(&S, HK_RK4, 1e-4, 0.0, NULL, HK_GUARD_STOP);
+  if (st != HK_OK) fail_msg("el + shaft: %s", S.msg.text);
+  for (int k = 0; k < n; k++) step1(), step2();
+  step1();
+  printf("el + shaft: w_m %.9g vs %.9g rad/s, i_a %.9g vs %.9g A\n", sig("shaft.w"), w_motor, sig("m.i_a"), i_motor);
+  hk_assert_close(sig("shaft.w"), w_motor, HK_TOL(1e-9, 1e-4, 1e-3) * fabs(w_motor));
+  hk_assert_close(sig("m.i_a"), i_motor, HK_TOL(1e-9, 1e-4, 1e-2));
+  hk_assert_close(sig("m.T"), t_motor, HK_TOL(1e-9, 1e-4, 1e-2));
+}
+
 /* ---- ac_supply: the closed form ---------------------------------------------------------- */
 
 static void test_supply(void **state) {
@@ -265,21 +301,32 @@ static void test_supply(void **state) {
     step1();
     double t = hk_sys_time(&S), a = 1.0 - 2 * PI * 60 * t;
     if (k % 20 == 0) {
-      hk_assert_close(sig("sup.u_a"), 230 * cos(a), HK_TOL(1e-9, 0.02, 0.2));
-      hk_assert_close(sig("sup.u_b"), 230 * sin(a), HK_TOL(1e-9, 0.02, 0.2));
+      hk_assert_close(sig("sup.u_a"), 230 * cos(a), HK_TOL(1e-9, 0.1, 0.2));
+      hk_assert_close(sig("sup.u_b"), 230 * sin(a), HK_TOL(1e-9, 0.1, 0.2));
     }
     if (k < n) step2();
   }
   /* 60 turns backwards in 1 s, wrapped: the revolution count holds them */
   double total = hk_turns_to_rad(S.x[0], S.d[0]);
-  hk_assert_close(total, 1.0 - 2 * PI * 60, HK_TOL(1e-9, 1e-4, 2e-3));
+  /* float accumulates the phase in float: each step's -0.006 turn is rounded to the ulp of a
+   * phase up to 0.5 turn (6e-8), a bias of ~5e-9 turn a step, 3e-4 rad over these 1e4 steps */
+  hk_assert_close(total, 1.0 - 2 * PI * 60, HK_TOL(1e-9, 1e-3, 2e-3));
   assert_int_equal(S.d[0], -60);
 }
 
 /* ---- 6: cross-build references ----------------------------------------------------------- */
 
-/* V/f start: f ramps 5 -> 50 Hz and U = 2 f V (100 V at 50 Hz) over 0.3 s, then a load step
- * of 1 N m at 0.4 s and a 1 N m sine from 0.5 s */
+/* one model alone through the harness: 0.6 s at h = 1e-4, 201 samples, against its reference */
+static void builds(const hk_model_class *cls, const double *p, void (*in)(double, double *, void *), hk_method meth,
+                   const char *id, const double *ref) {
+  static hk_mt_trace tr;
+  hk_mt_scenario sc = {.cls = cls, .p = p, .input = in, .method = meth, .h = 1e-4, .nsteps = 6000, .every = 30};
+  hk_mt_run(&sc, &tr);
+  hk_mt_check_builds(&sc, &tr, id, ref);
+}
+
+/* V/f start of a light rotor (J_m = 0.002): f ramps 5 -> 50 Hz and U = 2 f V (100 V at 50 Hz)
+ * over 0.3 s, then a load step of 1 N m at 0.4 s and a 1 N m sine from 0.5 s */
 static double ph_vf(double t) { return t < 0.3 ? 5 * t + 75 * t * t : 0.3 * 5 + 75 * 0.09 + 50 * (t - 0.3); }
 static void in_accel(double t, double *u, void *ctx) {
   (void)ctx;
@@ -291,15 +338,14 @@ static void in_accel(double t, double *u, void *ctx) {
 
 static void test_builds_motor(void **state) {
   (void)state;
-  static hk_mt_trace tr;
-  hk_mt_scenario sc = {.cls = &hk_induction_motor_class, .input = in_accel, .method = HK_RK4, .h = 1e-4,
-                       .nsteps = 6000, .every = 30};
-  hk_mt_run(&sc, &tr);
-  hk_mt_check_builds(&sc, &tr, "im_accel", ref_im_accel);
+  double p[11];
+  motor_params(p, 1, 0.001);
+  p[5] = 0.002;
+  builds(&hk_induction_motor_class, p, in_accel, HK_RK4, "im_accel", ref_im_accel);
 }
 
-/* the electrical part under the trapezoidal rule (Newton on the analytic partials): a rotating 100 V, 50 Hz vector
- * with the shaft speed an input ramping 0 -> 300 rad/s and back to 150 rad/s */
+/* the electrical part under the trapezoidal rule (Newton on the analytic partials): a rotating
+ * 100 V, 50 Hz vector with the shaft speed an input ramping 0 -> 300 rad/s and back to 150 */
 static void in_el(double t, double *u, void *ctx) {
   (void)ctx;
   double ph = 2 * PI * 50 * t;
@@ -310,13 +356,10 @@ static void in_el(double t, double *u, void *ctx) {
 
 static void test_builds_el(void **state) {
   (void)state;
-  static hk_mt_trace tr;
-  hk_mt_scenario sc = {.cls = &hk_induction_motor_el_class, .input = in_el, .method = HK_TRAPEZOID, .h = 1e-4,
-                       .nsteps = 6000, .every = 30};
-  hk_mt_run(&sc, &tr);
-  hk_mt_check_builds(&sc, &tr, "im_el_trap", ref_im_el_trap);
+  builds(&hk_induction_motor_el_class, NULL, in_el, HK_TRAPEZOID, "im_el_trap", ref_im_el_trap);
 }
 
+/* the supply: amplitude 50 -> 230 V, frequency 10 -> 70 Hz */
 static void in_supply(double t, double *u, void *ctx) {
   (void)ctx;
   u[0] = 50 + 300 * t;
@@ -325,11 +368,7 @@ static void in_supply(double t, double *u, void *ctx) {
 
 static void test_builds_supply(void **state) {
   (void)state;
-  static hk_mt_trace tr;
-  hk_mt_scenario sc = {.cls = &hk_ac_supply_class, .input = in_supply, .method = HK_RK4, .h = 1e-4,
-                       .nsteps = 6000, .every = 30};
-  hk_mt_run(&sc, &tr);
-  hk_mt_check_builds(&sc, &tr, "supply_sweep", ref_supply_sweep);
+  builds(&hk_ac_supply_class, NULL, in_supply, HK_RK4, "supply_sweep", ref_supply_sweep);
 }
 
 /* beyond the envelope: 20 kV on a de-energised machine. The fixed build saturates the current
@@ -419,9 +458,16 @@ static void test_partials(void **state) {
 
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_current_fed),  cmocka_unit_test(test_energy),      cmocka_unit_test(test_synchronous),
-      cmocka_unit_test(test_supply),       cmocka_unit_test(test_builds_motor), cmocka_unit_test(test_builds_el),
-      cmocka_unit_test(test_builds_supply), cmocka_unit_test(test_beyond),     cmocka_unit_test(test_params),
+      cmocka_unit_test(test_current_fed),
+      cmocka_unit_test(test_energy),
+      cmocka_unit_test(test_synchronous),
+      cmocka_unit_test(test_el_with_shaft),
+      cmocka_unit_test(test_supply),
+      cmocka_unit_test(test_builds_motor),
+      cmocka_unit_test(test_builds_el),
+      cmocka_unit_test(test_builds_supply),
+      cmocka_unit_test(test_beyond),
+      cmocka_unit_test(test_params),
       cmocka_unit_test(test_partials),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
