@@ -1,6 +1,8 @@
 /* sens_common.c - test-local models and the runner (see sens_common.h). */
 #include "sens_common.h"
 
+#include <stdalign.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -161,4 +163,14 @@ void sens_check_builds(const sens_scn *sc, const hk_mt_trace *tr, const char *id
   hk_mt_scenario m = {.cls = sc->cls, .p = sc->p, .method = sc->method, .h = sc->h, .nsteps = sc->nsteps,
                       .every = sc->every, .fs = sc->fs, .tol_float = sc->tol_float, .tol_fixed = sc->tol_fixed};
   hk_mt_check_builds(&m, tr, id, ref);
+}
+
+void sens_check_partials(const hk_model_class *cls, const double *p, const int32_t *d, const hk_real *u, double tol) {
+  static alignas(max_align_t) unsigned char inst[HK_MAX_INST_BYTES];
+  double pn[HK_MAX_PARAMS];
+  hk_msg msg;
+  hk_mt_nominal(cls, pn);
+  if (cls->init(inst, p ? p : pn, &msg) != HK_OK) fail_msg("%s: init refused: %s", cls->name, msg.text);
+  hk_real x[1] = {HK_R(0)}; /* no states: a valid pointer all the same */
+  hk_mt_check_partials(cls, inst, x, d, u, tol);
 }

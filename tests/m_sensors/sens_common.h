@@ -53,6 +53,10 @@ void sens_run(const sens_scn *sc, hk_mt_trace *tr);
 /** hk_mt_check_builds on a sens_run trace. */
 void sens_check_builds(const sens_scn *sc, const hk_mt_trace *tr, const char *id, const double *ref);
 
+/** Analytic partials of a stateless model, initialised with p (NULL: nominal), at (d, u)
+ *  against central differences (hk_mt_check_partials; double build). */
+void sens_check_partials(const hk_model_class *cls, const double *p, const int32_t *d, const hk_real *u, double tol);
+
 /** Discrete states of m in sens_sys. */
 int32_t *sens_d(void);
 /** Output i of m in sens_sys, per-unit. */

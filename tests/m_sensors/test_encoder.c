@@ -13,6 +13,9 @@
 
 #include "ref/encoder_profile.h"
 
+/* one trace for the file's runs (51 kB: small targets have little RAM) */
+static hk_mt_trace tr;
+
 #define H 1e-4
 
 /* wrapped per-unit angle (turns) of an angle in units of 2^-16 turn: exact in every build */
@@ -248,7 +251,6 @@ static void profile_in(int k, double t, double *u, void *ctx) {
 
 static void test_builds(void **state) {
   (void)state;
-  static hk_mt_trace tr;
   const double p[] = {4096, 16, 5e-4};
   sens_scn sc = {.cls = &hk_encoder_class, .p = p, .input = profile_in, .h = H, .nsteps = 4000, .every = 20};
   sens_run(&sc, &tr);
@@ -263,7 +265,6 @@ static void fast_in(int k, double t, double *u, void *ctx) {
 
 static void test_beyond(void **state) {
   (void)state;
-  static hk_mt_trace tr;
   const double p[] = {4096, 16, 9e-5};
   sens_scn sc = {.cls = &hk_encoder_class, .p = p, .input = fast_in, .h = 9e-5, .nsteps = 20};
   sens_run(&sc, &tr);
@@ -304,14 +305,9 @@ static void test_params(void **state) {
 
 static void test_partials(void **state) {
   (void)state;
-  hk_encoder inst;
-  double p[3];
-  hk_msg msg;
-  hk_mt_nominal(&hk_encoder_class, p);
-  assert_int_equal(hk_encoder_class.init(&inst, p, &msg), HK_OK);
-  hk_real x[1] = {HK_R(0)}, u[1] = {HK_R(0.3)};
+  hk_real u[1] = {HK_R(0.3)};
   int32_t d[HK_ENC_ND] = {1, 0, 5, 5, 5, 0, 0, 2, 0};
-  hk_mt_check_partials(&hk_encoder_class, &inst, x, d, u, 1e-9);
+  sens_check_partials(&hk_encoder_class, NULL, d, u, 1e-9);
 }
 
 int main(void) {

@@ -11,6 +11,9 @@
 
 #include "ref/hbridge_rl.h"
 
+/* one trace for the file's runs (51 kB: small targets have little RAM) */
+static hk_mt_trace tr;
+
 /* ---- the output map itself ---- */
 
 static void eval(const double *p, double dd, double ia, int32_t sgn, double *ua, double *idc) {
@@ -119,7 +122,6 @@ static void wave_in(int k, double t, double *u, void *ctx) {
 
 static void test_builds(void **state) {
   (void)state;
-  static hk_mt_trace tr;
   /* i_0 = 0.5 A: the continuous dead-time sign, so that a zero crossing of the current cannot
    * pick a different frozen sign in different builds (a 2 D_t U_dc = 0.48 V jump) */
   const double p[] = {24, 0.05, 0.01, 0.5};
@@ -138,7 +140,6 @@ static void big_in(int k, double t, double *u, void *ctx) {
 
 static void test_beyond(void **state) {
   (void)state;
-  static hk_mt_trace tr;
   const double p[] = {1e4, 100, 0, 0};
   sens_scn sc = {.cls = &hk_hbridge_class, .p = p, .input = big_in, .h = 1e-4, .nsteps = 10};
   sens_run(&sc, &tr);
@@ -169,12 +170,9 @@ static void test_partials(void **state) {
   static const double pts[][2] = {{0.4, 3}, {-0.7, -1.2}, {1.4, 2.5}, {0.2, 0.8}};
   for (int a = 0; a < 2; a++)
     for (int b = 0; b < 4; b++) {
-      hk_hbridge inst;
-      hk_msg msg;
-      assert_int_equal(hk_hbridge_class.init(&inst, ps[a], &msg), HK_OK);
-      hk_real x[1] = {HK_R(0)}, u[2] = {hk_from_double(pts[b][0]), hk_from_double(pts[b][1])};
+      hk_real u[2] = {hk_from_double(pts[b][0]), hk_from_double(pts[b][1])};
       int32_t d[2] = {0, pts[b][1] > 0 ? 1 : -1};
-      hk_mt_check_partials(&hk_hbridge_class, &inst, x, d, u, 1e-8);
+      sens_check_partials(&hk_hbridge_class, ps[a], d, u, 1e-8);
     }
 }
 

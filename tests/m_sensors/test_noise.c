@@ -12,6 +12,9 @@
 
 #include "ref/noise_sine.h"
 
+/* one trace for the file's runs (51 kB: small targets have little RAM) */
+static hk_mt_trace tr;
+
 #define NDRAW 100000
 
 /* FNV-1a over the little-endian bytes of each sample */
@@ -182,7 +185,6 @@ static void test_hold_zero_reset(void **state) {
 
 static void test_builds(void **state) {
   (void)state;
-  static hk_mt_trace tr;
   const double p[] = {0.05, 42, 0, 1};
   sens_scn sc = {.cls = &hk_noise_A_class, .p = p, .input = sine_in, .h = 1e-4, .nsteps = 4000, .every = 20};
   sens_run(&sc, &tr);
@@ -197,7 +199,6 @@ static void big_in(int k, double t, double *u, void *ctx) {
 
 static void test_beyond(void **state) {
   (void)state;
-  static hk_mt_trace tr;
   const double p[] = {1000, 3, 0, 1};
   sens_scn sc = {.cls = &hk_noise_V_class, .p = p, .input = big_in, .h = 1e-4, .nsteps = 200};
   sens_run(&sc, &tr);
@@ -251,14 +252,9 @@ static void test_params(void **state) {
 
 static void test_partials(void **state) {
   (void)state;
-  hk_noise inst;
-  double p[4];
-  hk_msg msg;
-  hk_mt_nominal(&hk_noise_class, p);
-  assert_int_equal(hk_noise_class.init(&inst, p, &msg), HK_OK);
-  hk_real x[1] = {HK_R(0)}, u[1] = {HK_R(0.7)};
+  hk_real u[1] = {HK_R(0.7)};
   int32_t d[3] = {12345, -900, 0};
-  hk_mt_check_partials(&hk_noise_class, &inst, x, d, u, 1e-9);
+  sens_check_partials(&hk_noise_class, NULL, d, u, 1e-9);
 }
 
 int main(void) {
