@@ -24,15 +24,21 @@ static void params_of(const act_maglev *c, double *p) {
   p[0] = c->m, p[1] = c->g, p[2] = c->r, p[3] = c->n, p[4] = c->a, p[5] = c->z0, p[6] = c->zd, p[7] = c->zf;
 }
 
+/* the nominal design and an initialised instance of it */
+static act_maglev init_nominal(hk_maglev *inst) {
+  act_maglev c = nominal();
+  double p[8];
+  hk_msg msg;
+  params_of(&c, p);
+  assert_int_equal(hk_maglev_class.init(inst, p, &msg), HK_OK);
+  return c;
+}
+
 /* (1) the per-unit derivatives, converted to SI, against (3.191)-(3.192) written in SI */
 static void test_si_equations(void **state) {
   (void)state;
-  act_maglev c = nominal();
-  double p[8];
-  params_of(&c, p);
   hk_maglev inst;
-  hk_msg msg;
-  assert_int_equal(hk_maglev_class.init(&inst, p, &msg), HK_OK);
+  act_maglev c = init_nominal(&inst);
   const double mu_an2 = 4e-7 * BL_PI * c.a * c.n * c.n;
   const double pts[4][4] = {{5e-3, 0, 0.3132, 3.1}, {2e-3, 0.1, 0.5, 0}, {12e-3, -0.3, 0.2, 8}, {0, 0.05, 0.1, -5}};
   for (int k = 0; k < 4; k++) {
@@ -60,12 +66,8 @@ static void test_si_equations(void **state) {
  * and the magnetic force is -m g */
 static void test_equilibrium(void **state) {
   (void)state;
-  act_maglev c = nominal();
-  double p[8];
-  params_of(&c, p);
   hk_maglev inst;
-  hk_msg msg;
-  assert_int_equal(hk_maglev_class.init(&inst, p, &msg), HK_OK);
+  act_maglev c = init_nominal(&inst);
   printf("E14 i_d (3.194) = %.9g A, model base %.9g A\n", c.id, hk_model_xscale(&hk_maglev_class, &inst, 2));
   hk_real x[3] = {hk_from_double(c.zd / c.zb), HK_R(0), HK_R(1)}, u[1] = {hk_from_double(c.r * c.id)}, dx[3], y[3];
   int32_t d[1] = {0};
@@ -233,12 +235,8 @@ static void test_params(void **state) {
 
 static void test_partials(void **state) {
   (void)state;
-  act_maglev c = nominal();
-  double p[8];
-  params_of(&c, p);
   hk_maglev inst;
-  hk_msg msg;
-  assert_int_equal(hk_maglev_class.init(&inst, p, &msg), HK_OK);
+  (void)init_nominal(&inst);
   hk_real u[1] = {HK_R(4.0)};
   const double pts[3][3] = {{0.5, 0.2, 1.1}, {0.2, -0.5, 0.7}, {1.3, 0.1, 2.0}};
   for (int k = 0; k < 3; k++) {
