@@ -15,7 +15,10 @@
  * z_b; refused: F_s < F_c, and z_b >= F_c/sigma_0 ((5.58) for all v, since z_max >= F_c/sigma_0).
  * Passive if sigma_1 <= sigma_2 F_c/(F_s - F_c) (5.59): documented, not refused.
  * Stored energy sigma_0 z^2/2. Hazards, method and fixed-point envelope: as F6 (lugre.h), plus
- * the piecewise alpha (C0 in z at z_b and z_max, its partials jump there).
+ * the piecewise alpha (C0 in z at z_b and z_max, its partials jump there). In the elastic zone
+ * the z-equation has no stiffness at all (dz/dt = v), so a linearly implicit method sees none:
+ * Rosenbrock steps from there straight past z_max unless a step moves z* by less than the blend
+ * width, h sigma_0 |v| / F_s < (F_c - sigma_0 z_b)/F_s (tests: 1e-6 s at 5 m/s on 1e4 N/m).
  */
 #ifndef HK_ELASTOPLASTIC_H
 #define HK_ELASTOPLASTIC_H
