@@ -2,6 +2,8 @@
 #include "mech_common.h"
 
 #include <math.h>
+#include <stddef.h>
+#include <string.h>
 
 #include "model_util.h"
 
@@ -72,6 +74,86 @@ double mm_balance_ratio(const hk_mt_scenario *sc, mm_power_fn power, void *ctx, 
   }
   *r1 = r[0];
   return r[0] / r[1];
+}
+
+double mm_balance_sys_ratio(hk_system *s, mm_build_fn build, double h, int nsteps, mm_input_fn input,
+                            mm_power_fn power, double *r1, double *de) {
+  double r[2], w = 0;
+  for (int pass = 0; pass < 2; pass++) {
+    build(s, HK_HEUN, h / (1 << pass));
+    r[pass] = fabs(mm_balance(s, nsteps << pass, input, power, NULL, &w, de));
+  }
+  *r1 = r[0];
+  return r[0] / r[1];
+}
+
+void mm_record(hk_system *s, mm_build_fn build, const hk_mt_scenario *sc, const char *const *sig, int nsig,
+               mm_input_fn input, hk_mt_trace *tr) {
+  int idx[HK_MT_MAX_COLS];
+  double u[HK_MAX_EXT] = {0};
+  build(s, sc->method, sc->h);
+  for (int c = 0; c < nsig; c++) {
+    idx[c] = hk_sys_find_signal(s, sig[c]);
+    assert_true(idx[c] >= 0);
+  }
+  memset(tr, 0, sizeof *tr);
+  tr->ncol = nsig;
+  hk_num_reset();
+  for (int k = 0; k <= sc->nsteps; k++) {
+    input(hk_sys_time(s), u, NULL);
+    mm_set_inputs(s, u);
+    assert_int_equal(hk_sys_step1(s), HK_OK);
+    if (k % sc->every == 0) {
+      tr->t[tr->n] = hk_sys_time(s);
+      for (int c = 0; c < nsig; c++) tr->v[tr->n][c] = hk_to_double(hk_sys_signal(s, idx[c])) * s->sig_scale[idx[c]];
+      tr->n++;
+    }
+    if (k < sc->nsteps) assert_int_equal(hk_sys_step2(s), HK_OK);
+  }
+  tr->saturations = hk_num_counters.saturations;
+}
+
+/* machine epsilon as a double (unused in fixed point) */
+#if HK_SCALAR == HK_SCALAR_FIXED
+#define EPS 0.0
+#else
+#define EPS ((double)HK_EPS)
+#endif
+
+void mm_twoport_check(const hk_model_class *cls, const double *c, int nc) {
+  _Alignas(max_align_t) unsigned char inst[64];
+  double worst_p = 0, worst_r = 0;
+  uint32_t seed = 12345;
+  hk_msg msg;
+  assert_true(cls->size <= sizeof inst);
+  for (int a = 0; a < nc; a++) {
+    assert_int_equal(cls->init(inst, &c[a], &msg), HK_OK);
+    double xmax = fmin(1e3, 0.9e4 / c[a]); /* |c x| within the ports' +-1e4 */
+    for (int k = 0; k < HK_N(500); k++) {
+      double r[2];
+      for (int i = 0; i < 2; i++) {
+        seed = seed * 1664525u + 1013904223u;
+        r[i] = (double)(seed >> 8) / 16777216.0 * 2 - 1;
+      }
+      hk_real u[2] = {hk_from_double(r[0] * xmax), hk_from_double(r[1] * xmax)}, y[2];
+      cls->outputs(inst, NULL, NULL, u, y);
+      double u0 = hk_to_double(u[0]), u1 = hk_to_double(u[1]), y0 = hk_to_double(y[0]), y1 = hk_to_double(y[1]);
+      /* power: each product rounded once in floating point; in fixed point each output within
+       * |c x| 2^-17 + 2^-16 (the mantissa's rounding and two products', hk_scoef) */
+      double p = fabs(y1 * u0), e = fabs(y1 * u0 - u1 * y0);
+      double tol = HK_TOL(4 * EPS * p, 4 * EPS * p, (fabs(u0) + fabs(u1)) * (c[a] * xmax * 0x1p-17 + 0x1p-16));
+      assert_true(e <= tol);
+      (void)p;
+      worst_p = fmax(worst_p, e / fmax(tol, 1e-300));
+      /* the ratio keeps 16 significant bits in fixed point, not 2^-17/c */
+      double er = fabs(y0 - c[a] * u0), rtol = HK_TOL(2 * EPS, 2 * EPS, 0x1p-17) * fabs(c[a] * u0) + HK_TOL(0, 0, 0x1p-16);
+      assert_true(er <= rtol);
+      worst_r = fmax(worst_r, er / fmax(rtol, 1e-300));
+    }
+  }
+  printf("%s: |power in - power out| at most %.3g of its bound; ratio error at most %.3g of its bound\n", cls->name,
+         worst_p, worst_r);
+  (void)EPS;
 }
 
 /* ---- test-only models ---- */

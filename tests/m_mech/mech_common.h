@@ -34,6 +34,25 @@ double mm_balance(hk_system *s, int nsteps, mm_input_fn input, mm_power_fn power
  *  (max of |W|, |dE|) in *scale. */
 double mm_balance_ratio(const hk_mt_scenario *sc, mm_power_fn power, void *ctx, double *r1, double *scale);
 
+/** Build a system (finalized) with method m and step h. */
+typedef void (*mm_build_fn)(hk_system *s, hk_method m, double h);
+
+/** mm_balance of the system build() makes, with Heun at h and h/2 (2 nsteps): returns the
+ *  residual ratio r(h)/r(h/2); *r1 = |r(h)|, *de = the energy change at h/2. */
+double mm_balance_sys_ratio(hk_system *s, mm_build_fn build, double h, int nsteps, mm_input_fn input,
+                            mm_power_fn power, double *r1, double *de);
+
+/** Record signals sig[0..nsig) (dotted names, SI) of the system build() makes with sc's method,
+ *  step, steps and sampling, driven by input: a trace for hk_mt_check_builds of a stateless
+ *  model sc->cls whose outputs are those signals. */
+void mm_record(hk_system *s, mm_build_fn build, const hk_mt_scenario *sc, const char *const *sig, int nsig,
+               mm_input_fn input, hk_mt_trace *tr);
+
+/** An ideal two-port y = c u (gear, rack and pinion: u = (flow in, effort out), y = (flow out,
+ *  effort in)) initialised with each of the nc values c[]: power y1 u0 = u1 y0 to round-off
+ *  and y0 = c u0 to the precision of the build, at pseudo-random inputs with |c u| <= 9e3. */
+void mm_twoport_check(const hk_model_class *cls, const double *c, int nc);
+
 /** Test-only translational spring-damper between two velocities: state dx [m] (per-unit: the
  *  spring force k dx, base 1/k), inputs v_a, v_b [m/s], output F = k dx + c (v_a - v_b) [N]
  *  (on b; reaction on a). Params k > 0, c. */

@@ -7,7 +7,6 @@
  * coupling's mode decay (zeta = 0.5): what remains is the rigid motion of (3.12),
  * (J_m + n^2 J_L) dw_m/dt = T - n T_e, and w_L = n w_m. */
 #include <math.h>
-#include <string.h>
 
 #include "mech_common.h"
 #include "mechanics/elastic_shaft.h"
@@ -16,55 +15,14 @@
 
 #include "ref/gear_env.h"
 
-/* machine epsilon as a double (unused in fixed point) */
-#if HK_SCALAR == HK_SCALAR_FIXED
-#define EPS 0.0
-#else
-#define EPS ((double)HK_EPS)
-#endif
+static hk_mt_trace tr; /* one trace per executable: 53 KB of static data */
 
 /* ---- the two-port alone ---- */
 
 static void test_power_conservation(void **state) {
   (void)state;
   const double ns[] = {1e-3, 0.01, 0.1, 1.0 / 3, 1, 7.5, 100};
-  double worst_p = 0, worst_r = 0;
-  uint32_t seed = 12345;
-  for (unsigned a = 0; a < sizeof ns / sizeof ns[0]; a++) {
-    hk_gear g;
-    hk_msg msg;
-    assert_int_equal(hk_gear_class.init(&g, &ns[a], &msg), HK_OK);
-    double xmax = fmin(1e3, 0.9e4 / ns[a]); /* |n x| within the ports' +-1e4 */
-    for (int k = 0; k < HK_N(500); k++) {
-      seed = seed * 1664525u + 1013904223u;
-      double r1 = (double)(seed >> 8) / 16777216.0 * 2 - 1;
-      seed = seed * 1664525u + 1013904223u;
-      double r2 = (double)(seed >> 8) / 16777216.0 * 2 - 1;
-      hk_real u[2] = {hk_from_double(r1 * xmax), hk_from_double(r2 * xmax)}, y[2];
-      hk_gear_class.outputs(&g, NULL, NULL, u, y);
-      double w_in = hk_to_double(u[0]), t_out = hk_to_double(u[1]);
-      double w_out = hk_to_double(y[0]), t_in = hk_to_double(y[1]);
-      /* (3.6): T_in w_in = T_out w_out; each product rounded once in the build */
-      double p = fabs(t_in * w_in), e = fabs(t_in * w_in - t_out * w_out);
-#if HK_SCALAR == HK_SCALAR_FIXED
-      /* each output within |n x| 2^-17 + 2^-16 (mantissa and two roundings), see below */
-      double tol = (fabs(w_in) + fabs(t_out)) * (ns[a] * xmax * 0x1p-17 + 0x1p-16);
-#else
-      double tol = 4 * EPS * p;
-#endif
-      assert_true(e <= tol);
-      (void)p;
-      worst_p = fmax(worst_p, e / fmax(tol, 1e-300));
-      /* the ratio keeps 16 significant bits in fixed point (hk_scoef), not 2^-17/n */
-      double r = fabs(w_out - ns[a] * w_in);
-      double rtol = HK_TOL(2 * EPS * fabs(ns[a] * w_in), 2 * EPS * fabs(ns[a] * w_in),
-                           fabs(ns[a] * w_in) * 0x1p-17 + 0x1p-16);
-      assert_true(r <= rtol);
-      worst_r = fmax(worst_r, r / fmax(rtol, 1e-300));
-    }
-  }
-  printf("gear: |T_in w_in - T_out w_out| at most %.3g of its bound; ratio error %.3g of its bound\n", worst_p,
-         worst_r);
+  mm_twoport_check(&hk_gear_class, ns, (int)(sizeof ns / sizeof ns[0]));
 }
 
 /* ---- motor - gear - coupling - load ---- */
@@ -135,17 +93,13 @@ static double power(const hk_system *s, const double *u, void *ctx) {
 
 static void test_energy_through_gear(void **state) {
   (void)state;
-  double r[2], w = 0, de = 0;
-  for (int pass = 0; pass < 2; pass++) {
-    build(&sys, HK_HEUN, 2e-3 / (1 << pass));
-    r[pass] = fabs(mm_balance(&sys, 1000 << pass, varying, power, NULL, &w, &de));
-  }
-  printf("gear system energy: dE %.6g J, work %.6g J, residual %.3g J, ratio %.4f\n", de, w, r[0], r[0] / r[1]);
+  double r1, de, ratio = mm_balance_sys_ratio(&sys, build, 2e-3, 1000, varying, power, &r1, &de);
+  printf("gear system energy: dE %.6g J, residual %.3g J, ratio h/(h/2) %.4f\n", de, r1, ratio);
   /* the order shows in double; float and fixed resolve only their own rounding here */
 #if HK_SCALAR == HK_SCALAR_DOUBLE
-  assert_true(r[0] / r[1] > 3.5 && r[0] / r[1] < 4.5);
+  assert_true(ratio > 3.5 && ratio < 4.5);
 #endif
-  assert_true(r[0] <= HK_TOL(1e-6, 1e-5, 1e-4) * fabs(de));
+  assert_true(r1 <= HK_TOL(1e-6, 1e-5, 1e-4) * fabs(de));
 }
 
 /* ---- cross-build, beyond the envelope, parameters ---- */
@@ -161,26 +115,9 @@ static void envelope(double t, double *u, void *ctx) {
 
 static void test_builds(void **state) {
   (void)state;
-  static hk_mt_trace tr;
+  static const char *const sig[] = {"gw.w_out", "gt.T_in"};
   hk_mt_scenario sc = {.cls = &hk_gear_class, .method = HK_RK4, .h = 1e-3, .nsteps = 4000, .every = 40};
-  build(&sys, sc.method, sc.h);
-  int sig[2] = {hk_sys_find_signal(&sys, "gw.w_out"), hk_sys_find_signal(&sys, "gt.T_in")};
-  double u[2];
-  memset(&tr, 0, sizeof tr);
-  tr.ncol = 2;
-  hk_num_reset();
-  for (int k = 0; k <= sc.nsteps; k++) {
-    envelope(hk_sys_time(&sys), u, NULL);
-    mm_set_inputs(&sys, u);
-    assert_int_equal(hk_sys_step1(&sys), HK_OK);
-    if (k % sc.every == 0) {
-      tr.t[tr.n] = hk_sys_time(&sys);
-      for (int c = 0; c < 2; c++) tr.v[tr.n][c] = hk_to_double(hk_sys_signal(&sys, sig[c])) * sys.sig_scale[sig[c]];
-      tr.n++;
-    }
-    if (k < sc.nsteps) assert_int_equal(hk_sys_step2(&sys), HK_OK);
-  }
-  tr.saturations = hk_num_counters.saturations;
+  mm_record(&sys, build, &sc, sig, 2, envelope, &tr);
   hk_mt_check_builds(&sc, &tr, "gear_env", ref_gear_env);
 }
 
@@ -215,7 +152,8 @@ static void test_partials(void **state) {
   const double p[] = {0.25};
   assert_int_equal(hk_gear_class.init(&g, p, &msg), HK_OK);
   hk_real u[2] = {HK_R(30), HK_R(-2)};
-  hk_mt_check_partials(&hk_gear_class, &g, NULL, NULL, u, 1e-7);
+  hk_real none[1] = {HK_R(0)}; /* no state; the harness copies nx = 0 values from it */
+  hk_mt_check_partials(&hk_gear_class, &g, none, NULL, u, 1e-7);
 }
 
 int main(void) {

@@ -4,7 +4,6 @@
  * the energy balance of that system, cross-build, parameters, partials.
  * Two instances (speed and torque), for the reason given in mechanics/gear.h. */
 #include <math.h>
-#include <string.h>
 
 #include "mech_common.h"
 #include "mechanics/mass_spring_damper.h"
@@ -13,38 +12,12 @@
 
 #include "ref/rack_pinion_env.h"
 
-#if HK_SCALAR == HK_SCALAR_FIXED
-#define EPS 0.0
-#else
-#define EPS ((double)HK_EPS)
-#endif
+static hk_mt_trace tr; /* one trace per executable: 53 KB of static data */
 
 static void test_power(void **state) {
   (void)state;
   const double rs[] = {1e-4, 0.005, 0.02, 0.3, 1, 25};
-  uint32_t seed = 777;
-  double worst = 0;
-  for (unsigned a = 0; a < sizeof rs / sizeof rs[0]; a++) {
-    hk_rack_pinion g;
-    hk_msg msg;
-    assert_int_equal(hk_rack_pinion_class.init(&g, &rs[a], &msg), HK_OK);
-    double xmax = fmin(1e3, 0.9e4 / rs[a]);
-    for (int k = 0; k < HK_N(500); k++) {
-      seed = seed * 1664525u + 1013904223u;
-      double r1 = (double)(seed >> 8) / 16777216.0 * 2 - 1;
-      seed = seed * 1664525u + 1013904223u;
-      double r2 = (double)(seed >> 8) / 16777216.0 * 2 - 1;
-      hk_real u[2] = {hk_from_double(r1 * xmax), hk_from_double(r2 * xmax)}, y[2];
-      hk_rack_pinion_class.outputs(&g, NULL, NULL, u, y);
-      double w = hk_to_double(u[0]), f = hk_to_double(u[1]), v = hk_to_double(y[0]), t = hk_to_double(y[1]);
-      double e = fabs(v * f - w * t);
-      double tol = HK_TOL(4 * EPS * fabs(v * f), 4 * EPS * fabs(v * f),
-                          (fabs(w) + fabs(f)) * (rs[a] * xmax * 0x1p-17 + 0x1p-16));
-      assert_true(e <= tol);
-      worst = fmax(worst, e / fmax(tol, 1e-300));
-    }
-  }
-  printf("rack_pinion: |v F - w T| at most %.3g of its bound\n", worst);
+  mm_twoport_check(&hk_rack_pinion_class, rs, (int)(sizeof rs / sizeof rs[0]));
 }
 
 /* J_m = 1e-3, r = 0.02, m = 2 (m r^2 = 8e-4); coupling k = 1000 N/m, c = 33.33 N s/m: the mode
@@ -104,17 +77,12 @@ static double power(const hk_system *s, const double *u, void *ctx) {
 
 static void test_energy(void **state) {
   (void)state;
-  double r[2], w = 0, de = 0;
-  for (int pass = 0; pass < 2; pass++) {
-    build(&sys, HK_HEUN, 2e-3 / (1 << pass));
-    r[pass] = fabs(mm_balance(&sys, 1000 << pass, varying, power, NULL, &w, &de));
-  }
-  printf("rack_pinion system energy: dE %.6g J, work %.6g J, residual %.3g J, ratio %.4f\n", de, w, r[0],
-         r[0] / r[1]);
+  double r1, de, ratio = mm_balance_sys_ratio(&sys, build, 2e-3, 1000, varying, power, &r1, &de);
+  printf("rack_pinion system energy: dE %.6g J, residual %.3g J, ratio h/(h/2) %.4f\n", de, r1, ratio);
 #if HK_SCALAR == HK_SCALAR_DOUBLE
-  assert_true(r[0] / r[1] > 3.5 && r[0] / r[1] < 4.5);
+  assert_true(ratio > 3.5 && ratio < 4.5);
 #endif
-  assert_true(r[0] <= HK_TOL(1e-6, 1e-5, 1e-4) * fabs(de));
+  assert_true(r1 <= HK_TOL(1e-6, 1e-5, 1e-4) * fabs(de));
 }
 
 /* outputs of the speed and torque instances in the system, driven over the envelope */
@@ -125,26 +93,9 @@ static void envelope(double t, double *u, void *ctx) {
 
 static void test_builds(void **state) {
   (void)state;
-  static hk_mt_trace tr;
+  static const char *const sig[] = {"rw.v", "rt.T"};
   hk_mt_scenario sc = {.cls = &hk_rack_pinion_class, .method = HK_RK4, .h = 1e-3, .nsteps = 4000, .every = 40};
-  build(&sys, sc.method, sc.h);
-  int sig[2] = {hk_sys_find_signal(&sys, "rw.v"), hk_sys_find_signal(&sys, "rt.T")};
-  double u[1];
-  memset(&tr, 0, sizeof tr);
-  tr.ncol = 2;
-  hk_num_reset();
-  for (int k = 0; k <= sc.nsteps; k++) {
-    envelope(hk_sys_time(&sys), u, NULL);
-    mm_set_inputs(&sys, u);
-    assert_int_equal(hk_sys_step1(&sys), HK_OK);
-    if (k % sc.every == 0) {
-      tr.t[tr.n] = hk_sys_time(&sys);
-      for (int c = 0; c < 2; c++) tr.v[tr.n][c] = hk_to_double(hk_sys_signal(&sys, sig[c])) * sys.sig_scale[sig[c]];
-      tr.n++;
-    }
-    if (k < sc.nsteps) assert_int_equal(hk_sys_step2(&sys), HK_OK);
-  }
-  tr.saturations = hk_num_counters.saturations;
+  mm_record(&sys, build, &sc, sig, 2, envelope, &tr);
   hk_mt_check_builds(&sc, &tr, "rack_pinion_env", ref_rack_pinion_env);
 }
 
@@ -175,7 +126,8 @@ static void test_partials(void **state) {
   hk_msg msg;
   assert_int_equal(hk_rack_pinion_class.init(&g, PR, &msg), HK_OK);
   hk_real u[2] = {HK_R(30), HK_R(-2)};
-  hk_mt_check_partials(&hk_rack_pinion_class, &g, NULL, NULL, u, 1e-7);
+  hk_real none[1] = {HK_R(0)}; /* no state; the harness copies nx = 0 values from it */
+  hk_mt_check_partials(&hk_rack_pinion_class, &g, none, NULL, u, 1e-7);
 }
 
 int main(void) {

@@ -8,6 +8,8 @@
 
 #include "ref/rigid_shaft_env.h"
 
+static hk_mt_trace tr; /* one trace per executable: 53 KB of static data */
+
 /* J = 0.01, B = 0.002: tau = J/B = 5 s */
 static const double P[] = {0.01, 0.002};
 
@@ -144,7 +146,6 @@ static void envelope(double t, double *u, void *ctx) {
 
 static void test_builds(void **state) {
   (void)state;
-  static hk_mt_trace tr;
   const double x0[] = {5.0, 0.3};
   hk_mt_scenario sc = {.cls = &hk_rigid_shaft_class, .p = P, .x0 = x0, .input = envelope, .method = HK_RK4,
                        .h = 1e-3, .nsteps = 4000, .every = 40};
@@ -161,7 +162,6 @@ static void big_torque(double t, double *u, void *ctx) {
 
 static void test_beyond_envelope(void **state) {
   (void)state;
-  static hk_mt_trace tr;
   hk_mt_scenario sc = {.cls = &hk_rigid_shaft_class, .p = P, .input = big_torque, .method = HK_RK4, .h = 1e-4,
                        .nsteps = 1000, .every = 10};
   hk_mt_run(&sc, &tr);

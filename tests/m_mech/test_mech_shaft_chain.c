@@ -9,6 +9,8 @@
 
 #include "ref/shaft_chain_env.h"
 
+static hk_mt_trace tr; /* one trace per executable: 53 KB of static data */
+
 #define N HK_SHAFT_CHAIN_N
 #define NP (3 * N + 1)
 
@@ -79,7 +81,6 @@ static void envelope(double t, double *u, void *ctx) {
 
 static void test_builds(void **state) {
   (void)state;
-  static hk_mt_trace tr;
   double p[NP];
   params(p, 1e-3, 2e-3);
   hk_mt_scenario sc = {.cls = &hk_shaft_chain_class, .p = p, .input = envelope, .method = HK_RK4, .h = 1e-3,
@@ -96,7 +97,6 @@ static void big(double t, double *u, void *ctx) {
 
 static void test_beyond_envelope(void **state) {
   (void)state;
-  static hk_mt_trace tr;
   double p[NP];
   params(p, 1e-3, 2e-3);
   hk_mt_scenario sc = {.cls = &hk_shaft_chain_class, .p = p, .input = big, .method = HK_RK4, .h = 1e-4,

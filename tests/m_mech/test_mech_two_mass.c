@@ -10,6 +10,8 @@
 
 #include "ref/two_mass_env.h"
 
+static hk_mt_trace tr; /* one trace per executable: 53 KB of static data */
+
 /* Figure 3.11 (line 3700): J_m = J_L = 1, K = 0.5, D = 0.01 */
 static const double FIG[] = {1, 1, 0.5, 0.01};
 
@@ -122,7 +124,6 @@ static void envelope(double t, double *u, void *ctx) {
 
 static void test_builds(void **state) {
   (void)state;
-  static hk_mt_trace tr;
   hk_mt_scenario sc = {.cls = &hk_two_mass_class, .p = SERVO, .input = envelope, .method = HK_RK4, .h = 1e-4,
                        .nsteps = 4000, .every = 40};
   hk_mt_run(&sc, &tr);
@@ -138,7 +139,6 @@ static void big(double t, double *u, void *ctx) {
 
 static void test_beyond_envelope(void **state) {
   (void)state;
-  static hk_mt_trace tr;
   hk_mt_scenario sc = {.cls = &hk_two_mass_class, .p = SERVO, .input = big, .method = HK_RK4, .h = 1e-4,
                        .nsteps = 1000, .every = 100};
   hk_mt_run(&sc, &tr);
