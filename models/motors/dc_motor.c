@@ -12,10 +12,16 @@ hk_status hk_dc_armature_init(hk_dc_armature *a, double r_a, double l_a, double 
   if (st == HK_OK) st = hk_coef_check(&a->i_b, ib, "I_b = U_n/R_a", msg);
   if (st == HK_OK) st = hk_coef_check(&a->w_b, wb, "w_b = U_n/K", msg);
   if (st == HK_OK) st = hk_coef_check(&a->t_b, k * ib, "T_b = K U_n/R_a", msg);
-  a->ib = ib;
-  a->wb = wb;
+  a->ib = ib, a->wb = wb, a->l = l_a, a->j = j_m;
   return st;
 }
+
+double hk_dc_armature_energy(const hk_dc_armature *a, const hk_real *x) {
+  double i = a->ib * hk_to_double(x[0]), w = a->wb * hk_to_double(x[1]);
+  return 0.5 * a->l * i * i + 0.5 * a->j * w * w;
+}
+
+double hk_dc_armature_xscale(const hk_dc_armature *a, int i) { return i == 0 ? a->ib : i == 1 ? a->wb : HK_TURN; }
 
 static const hk_var xs[] = {
     {"i_a", "A", -100, 100, 0, 1, HK_X_OTHER},     /* per-unit of I_b (xscale) */
@@ -47,8 +53,6 @@ static hk_status init(void *inst, const double *p, hk_msg *msg) {
   hk_dc_motor *m = inst;
   hk_status st = hk_dc_armature_init(&m->a, p[0], p[1], p[2], p[3], p[5], msg);
   if (st == HK_OK) st = hk_coef_check(&m->b_j, p[4] / p[3], "B_m/J_m", msg);
-  m->l = p[1];
-  m->j = p[3];
   return st;
 }
 
@@ -82,16 +86,11 @@ static void update(const void *inst, hk_real *x, int32_t *d, const hk_real *u) {
 }
 
 static double energy(const void *inst, const hk_real *x, const int32_t *d) {
-  const hk_dc_motor *m = inst;
   (void)d;
-  double i = m->a.ib * hk_to_double(x[0]), w = m->a.wb * hk_to_double(x[1]);
-  return 0.5 * m->l * i * i + 0.5 * m->j * w * w;
+  return hk_dc_armature_energy(&((const hk_dc_motor *)inst)->a, x);
 }
 
-static double xscale(const void *inst, int i) {
-  const hk_dc_motor *m = inst;
-  return i == 0 ? m->a.ib : i == 1 ? m->a.wb : HK_TURN;
-}
+static double xscale(const void *inst, int i) { return hk_dc_armature_xscale(&((const hk_dc_motor *)inst)->a, i); }
 
 const hk_model_class hk_dc_motor_class = {
     .name = "dc_motor",

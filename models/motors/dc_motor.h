@@ -37,6 +37,7 @@ typedef struct hk_dc_armature {
   hk_real c_th; /**< w_b/(2 pi): w* to dtheta/dt [turns/s] */
   hk_real i_b, w_b, t_b; /**< output bases I_b [A], w_b [rad/s], T_b [N m] */
   double ib, wb;         /**< the bases in double (xscale, energy) */
+  double l, j;           /**< SI L_a, J_m (energy) */
 } hk_dc_armature;
 
 /** Derive the armature coefficients from SI R_a, L_a, K (at full field), J_m and the base
@@ -44,11 +45,16 @@ typedef struct hk_dc_armature {
 hk_status hk_dc_armature_init(hk_dc_armature *a, double r_a, double l_a, double k, double j_m, double u_b,
                               hk_msg *msg);
 
+/** L_a i_a^2/2 + J_m w_m^2/2 [J] (3.32) of the per-unit x = (i*, w*). */
+double hk_dc_armature_energy(const hk_dc_armature *a, const hk_real *x);
+
+/** SI base of state i of (i*, w*, theta). */
+double hk_dc_armature_xscale(const hk_dc_armature *a, int i);
+
 /** Coefficients derived at init. */
 typedef struct hk_dc_motor {
   hk_dc_armature a;
   hk_real b_j; /**< B_m/J_m */
-  double l, j; /**< SI L_a, J_m, for the energy */
 } hk_dc_motor;
 
 /** The class descriptor. */

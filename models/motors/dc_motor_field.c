@@ -39,7 +39,7 @@ static hk_status init(void *inst, const double *p, hk_msg *msg) {
   if (st == HK_OK) st = hk_coef_check(&m->a_f, re / le, "1/T_e = R_e/L_e", msg);
   if (st == HK_OK) st = hk_coef_check(&m->i_eb, lam / le, "lambda_bar/L_e", msg);
   if (st == HK_OK) st = hk_dc_armature_init(&m->a, p[2], p[3], p[4] * lam, p[5], p[7], msg);
-  m->l_a = p[3], m->l_e = le, m->j = p[5], m->lam = lam;
+  m->l_e = le, m->lam = lam;
   return st;
 }
 
@@ -78,13 +78,13 @@ static void update(const void *inst, hk_real *x, int32_t *d, const hk_real *u) {
 static double energy(const void *inst, const hk_real *x, const int32_t *d) {
   const hk_dc_motor_field *m = inst;
   (void)d;
-  double le = m->lam * hk_to_double(x[0]), i = m->a.ib * hk_to_double(x[1]), w = m->a.wb * hk_to_double(x[2]);
-  return 0.5 * m->l_a * i * i + 0.5 * m->j * w * w + 0.5 * le * le / m->l_e;
+  double le = m->lam * hk_to_double(x[0]);
+  return hk_dc_armature_energy(&m->a, x + 1) + 0.5 * le * le / m->l_e;
 }
 
 static double xscale(const void *inst, int i) {
   const hk_dc_motor_field *m = inst;
-  return i == 0 ? m->lam : i == 1 ? m->a.ib : i == 2 ? m->a.wb : HK_TURN;
+  return i == 0 ? m->lam : hk_dc_armature_xscale(&m->a, i - 1);
 }
 
 const hk_model_class hk_dc_motor_field_class = {

@@ -32,7 +32,7 @@ typedef struct hk_dc_motor_field {
   hk_real c_e;      /**< 1/lambda_bar: u_e [V] to d(lambda*)/dt */
   hk_real a_f;      /**< 1/T_e = R_e/L_e */
   hk_real i_eb;     /**< lambda_bar/L_e: the rated field current [A] */
-  double l_a, l_e, j, lam; /**< SI L_a, L_e, J_m, lambda_bar */
+  double l_e, lam;  /**< SI L_e, lambda_bar */
 } hk_dc_motor_field;
 
 /** The class descriptor. */

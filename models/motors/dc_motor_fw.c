@@ -47,7 +47,6 @@ static hk_status init(void *inst, const double *p, hk_msg *msg) {
     hk_msgf(msg, "e_max/U = %g is below the %s resolution", e / u, HK_SCALAR_NAME);
     st = HK_EINVAL;
   }
-  m->l = p[1], m->j = p[3];
   return st;
 }
 
@@ -89,16 +88,11 @@ static void update(const void *inst, hk_real *x, int32_t *d, const hk_real *u) {
 }
 
 static double energy(const void *inst, const hk_real *x, const int32_t *d) {
-  const hk_dc_motor_fw *m = inst;
   (void)d;
-  double i = m->a.ib * hk_to_double(x[0]), w = m->a.wb * hk_to_double(x[1]);
-  return 0.5 * m->l * i * i + 0.5 * m->j * w * w;
+  return hk_dc_armature_energy(&((const hk_dc_motor_fw *)inst)->a, x);
 }
 
-static double xscale(const void *inst, int i) {
-  const hk_dc_motor_fw *m = inst;
-  return i == 0 ? m->a.ib : i == 1 ? m->a.wb : HK_TURN;
-}
+static double xscale(const void *inst, int i) { return hk_dc_armature_xscale(&((const hk_dc_motor_fw *)inst)->a, i); }
 
 const hk_model_class hk_dc_motor_fw_class = {
     .name = "dc_motor_fw",

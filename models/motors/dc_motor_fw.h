@@ -34,7 +34,6 @@ typedef struct hk_dc_motor_fw {
   hk_real u_max;    /**< U [V] */
   hk_real e_s;      /**< e_max/U: the base speed in units of w_b */
   hk_real lam_b;    /**< lambda_bar [V s] */
-  double l, j;      /**< SI L_a, J_m */
 } hk_dc_motor_fw;
 
 /** The class descriptor. */
