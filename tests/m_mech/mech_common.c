@@ -76,6 +76,16 @@ double mm_balance_ratio(const hk_mt_scenario *sc, mm_power_fn power, void *ctx, 
   return r[0] / r[1];
 }
 
+double mm_slope(hk_system *s, const double *u, int i, int n1, int n2) {
+  double x1 = 0;
+  for (int k = 0; k < n2; k++) {
+    if (k == n1) x1 = mm_x(s, i);
+    mm_set_inputs(s, u);
+    assert_int_equal(hk_sys_step(s), HK_OK);
+  }
+  return (mm_x(s, i) - x1) / ((n2 - n1) * s->h);
+}
+
 double mm_balance_sys_ratio(hk_system *s, mm_build_fn build, double h, int nsteps, mm_input_fn input,
                             mm_power_fn power, double *r1, double *de) {
   double r[2], w = 0;

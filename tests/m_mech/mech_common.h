@@ -34,6 +34,10 @@ double mm_balance(hk_system *s, int nsteps, mm_input_fn input, mm_power_fn power
  *  (max of |W|, |dE|) in *scale. */
 double mm_balance_ratio(const hk_mt_scenario *sc, mm_power_fn power, void *ctx, double *r1, double *scale);
 
+/** Step a finalized system n2 steps with the inputs u (SI) held; returns the mean rate of
+ *  state i (SI per second) over steps n1..n2, e.g. an acceleration once transients decay. */
+double mm_slope(hk_system *s, const double *u, int i, int n1, int n2);
+
 /** Build a system (finalized) with method m and step h. */
 typedef void (*mm_build_fn)(hk_system *s, hk_method m, double h);
 

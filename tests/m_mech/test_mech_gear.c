@@ -60,14 +60,8 @@ static void test_reflected_inertia(void **state) {
   const double u[2] = {0.03, 0.05}, n = PG[0], jt = PM[0] + n * n * PL[0];
   build(&sys, HK_RK4, 1e-3);
   int wm = hk_sys_find_state(&sys, "motor.w"), wl = hk_sys_find_state(&sys, "load.w");
-  double w2 = 0;
-  for (int k = 0; k < 3000; k++) {
-    mm_set_inputs(&sys, u);
-    assert_int_equal(hk_sys_step(&sys), HK_OK);
-    if (k == 1999) w2 = mm_x(&sys, wm);
-  }
   /* (3.12): the mode has decayed by e^{-0.5 sqrt(600) 2} = 2e-11 by t = 2 */
-  double acc = mm_x(&sys, wm) - w2, expect = (u[0] - n * u[1]) / jt;
+  double acc = mm_slope(&sys, u, wm, 2000, 3000), expect = (u[0] - n * u[1]) / jt;
   printf("gear: motor acceleration %.12g rad/s^2, (T - n T_e)/(J_m + n^2 J_L) = %.12g; w_L/w_m = %.12g\n", acc,
          expect, mm_x(&sys, wl) / mm_x(&sys, wm));
   hk_assert_close(acc, expect, HK_TOL(1e-8, 2e-4, 2e-3) * expect);

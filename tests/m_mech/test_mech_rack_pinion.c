@@ -50,13 +50,7 @@ static void test_equivalent_inertia(void **state) {
   const double u[1] = {0.018}, jt = PM[0] + PW[0] * PR[0] * PR[0];
   build(&sys, HK_RK4, 1e-3);
   int wm = hk_sys_find_state(&sys, "motor.w"), v = hk_sys_find_state(&sys, "mass.v");
-  double w2 = 0;
-  for (int k = 0; k < 3000; k++) {
-    mm_set_inputs(&sys, u);
-    assert_int_equal(hk_sys_step(&sys), HK_OK);
-    if (k == 1999) w2 = mm_x(&sys, wm);
-  }
-  double acc = mm_x(&sys, wm) - w2, expect = u[0] / jt; /* (3.18) with F_e = 0 */
+  double acc = mm_slope(&sys, u, wm, 2000, 3000), expect = u[0] / jt; /* (3.18) with F_e = 0 */
   printf("rack_pinion: motor acceleration %.12g rad/s^2, T/(J_m + m r^2) = %.12g; v/(r w_m) = %.12g\n", acc, expect,
          mm_x(&sys, v) / (PR[0] * mm_x(&sys, wm)));
   hk_assert_close(acc, expect, HK_TOL(1e-8, 2e-4, 2e-3) * expect);

@@ -122,13 +122,7 @@ static void test_rigid_limit(void **state) {
   const double p[] = {0.8, 1.2, 3.0, 0.4, 2000, 2000, 40, 40}, u[3] = {0.3, 0.2, 0.1};
   hk_mt_scenario sc = {.cls = &hk_two_motor_load_class, .p = p, .method = HK_RK4, .h = 1e-3};
   hk_mt_setup(&sc);
-  double w2 = 0;
-  for (int k = 0; k < 3000; k++) {
-    mm_set_inputs(&hk_mt_sys, u);
-    assert_int_equal(hk_sys_step(&hk_mt_sys), HK_OK);
-    if (k == 1999) w2 = mm_x(&hk_mt_sys, 0);
-  }
-  double n = p[3], acc = mm_x(&hk_mt_sys, 0) - w2, expect = (u[0] + u[1] - n * u[2]) / (p[0] + p[1] + n * n * p[2]);
+  double n = p[3], acc = mm_slope(&hk_mt_sys, u, 0, 2000, 3000), expect = (u[0] + u[1] - n * u[2]) / (p[0] + p[1] + n * n * p[2]);
   printf("two_motor_load rigid limit: dw_1/dt = %.12g, (T_m1 + T_m2 - n T_e)/(J_1 + J_2 + n^2 J_L) = %.12g\n", acc,
          expect);
   hk_assert_close(acc, expect, HK_TOL(1e-8, 2e-4, 2e-3) * expect);
