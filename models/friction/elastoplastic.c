@@ -3,31 +3,11 @@
 
 #include "model_util.h"
 
-static const hk_var xs[] = {{"z", "m", -2, 2, 0, 1, HK_X_OTHER}}; /* base F_s/sigma_0: xscale */
-static const hk_var us[] = {{"v", "m/s", -1e4, 1e4, 0, 1, HK_X_OTHER}};
-static const hk_var ys[] = {{"F", "N", -1e4, 1e4, 0, 1, HK_X_OTHER}};
-/* nominal: the LuGre literature contact (F6) with z_b at half the Coulomb deflection */
-static const hk_var ps[] = {
-    {"sigma_0", "N/m", 1e-6, 1e9, 1e5, 1, HK_X_OTHER},
-    {"sigma_1", "N s/m", 0, 1e9, 316.227766, 1, HK_X_OTHER},
-    {"sigma_2", "N s/m", 0, 1e9, 0.4, 1, HK_X_OTHER},
-    {"F_c", "N", 1e-9, 1e6, 1.0, 1, HK_X_OTHER},
-    {"F_s", "N", 1e-9, 1e6, 1.5, 1, HK_X_OTHER},
-    {"v_s", "m/s", 1e-9, 1e6, 1e-3, 1, HK_X_OTHER},
-    {"z_b", "m", 1e-15, 1e3, 5e-6, 1, HK_X_OTHER},
-};
-static const hk_var xs_rot[] = {{"z", "rad", -2, 2, 0, 1, HK_X_OTHER}};
-static const hk_var us_rot[] = {{"w", "rad/s", -1e4, 1e4, 0, 1, HK_X_OTHER}};
-static const hk_var ys_rot[] = {{"T", "N m", -1e4, 1e4, 0, 1, HK_X_OTHER}};
-static const hk_var ps_rot[] = {
-    {"sigma_0", "N m/rad", 1e-6, 1e9, 1e5, 1, HK_X_OTHER},
-    {"sigma_1", "N m s/rad", 0, 1e9, 316.227766, 1, HK_X_OTHER},
-    {"sigma_2", "N m s/rad", 0, 1e9, 0.4, 1, HK_X_OTHER},
-    {"F_c", "N m", 1e-9, 1e6, 1.0, 1, HK_X_OTHER},
-    {"F_s", "N m", 1e-9, 1e6, 1.5, 1, HK_X_OTHER},
-    {"v_s", "rad/s", 1e-9, 1e6, 1e-3, 1, HK_X_OTHER},
-    {"z_b", "rad", 1e-15, 1e3, 5e-6, 1, HK_X_OTHER},
-};
+static const hk_var xs[] = {HK_BRISTLE_X}, us[] = {HK_BRISTLE_U}, ys[] = {HK_BRISTLE_Y};
+/* nominal: the LuGre literature contact (F6) with z_b at 0.5 F_c/sigma_0 */
+static const hk_var ps[] = {HK_BRISTLE_PARAMS, {"z_b", "m", 1e-15, 1e3, 5e-6, 1, HK_X_OTHER}};
+static const hk_var xs_rot[] = {HK_BRISTLE_X_ROT}, us_rot[] = {HK_BRISTLE_U_ROT}, ys_rot[] = {HK_BRISTLE_Y_ROT};
+static const hk_var ps_rot[] = {HK_BRISTLE_PARAMS_ROT, {"z_b", "rad", 1e-15, 1e3, 5e-6, 1, HK_X_OTHER}};
 static const uint32_t feed[] = {0x1u};
 
 static hk_status init(void *inst, const double *p, hk_msg *msg) {
@@ -67,9 +47,8 @@ static double energy(const void *inst, const hk_real *x, const int32_t *d) {
 }
 
 static double xscale(const void *inst, int i) {
-  const hk_elastoplastic *m = inst;
   (void)i;
-  return m->b.fs_si / m->b.s0_si;
+  return hk_bristle_zbase(&((const hk_elastoplastic *)inst)->b);
 }
 
 #define HK_EP_CLASS(NAME, X, U, Y, P)                                                           \

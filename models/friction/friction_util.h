@@ -192,4 +192,33 @@ static inline double hk_bristle_energy(const hk_bristle *b, hk_real z) {
   return 0.5 * b->fs_si * b->fs_si / b->s0_si * zs * zs;
 }
 
+/* ---- metadata shared by the F6 and F7 classes (translational / rotational) ---------- */
+
+/** State, input and output rows (the state's base F_s/sigma_0 comes from xscale). */
+#define HK_BRISTLE_X {"z", "m", -2, 2, 0, 1, HK_X_OTHER}
+#define HK_BRISTLE_U {"v", "m/s", -1e4, 1e4, 0, 1, HK_X_OTHER}
+#define HK_BRISTLE_Y {"F", "N", -1e4, 1e4, 0, 1, HK_X_OTHER}
+#define HK_BRISTLE_X_ROT {"z", "rad", -2, 2, 0, 1, HK_X_OTHER}
+#define HK_BRISTLE_U_ROT {"w", "rad/s", -1e4, 1e4, 0, 1, HK_X_OTHER}
+#define HK_BRISTLE_Y_ROT {"T", "N m", -1e4, 1e4, 0, 1, HK_X_OTHER}
+/** The six parameter rows sigma_0 .. v_s; nominal: Canudas de Wit et al. (1995), catalogue F6
+ *  (not passive by (5.54)). */
+#define HK_BRISTLE_PARAMS                                                  \
+  {"sigma_0", "N/m", 1e-6, 1e9, 1e5, 1, HK_X_OTHER},                       \
+  {"sigma_1", "N s/m", 0, 1e9, 316.227766, 1, HK_X_OTHER},                 \
+  {"sigma_2", "N s/m", 0, 1e9, 0.4, 1, HK_X_OTHER},                        \
+  {"F_c", "N", 1e-9, 1e6, 1.0, 1, HK_X_OTHER},                             \
+  {"F_s", "N", 1e-9, 1e6, 1.5, 1, HK_X_OTHER},                             \
+  {"v_s", "m/s", 1e-9, 1e6, 1e-3, 1, HK_X_OTHER}
+#define HK_BRISTLE_PARAMS_ROT                                              \
+  {"sigma_0", "N m/rad", 1e-6, 1e9, 1e5, 1, HK_X_OTHER},                   \
+  {"sigma_1", "N m s/rad", 0, 1e9, 316.227766, 1, HK_X_OTHER},             \
+  {"sigma_2", "N m s/rad", 0, 1e9, 0.4, 1, HK_X_OTHER},                    \
+  {"F_c", "N m", 1e-9, 1e6, 1.0, 1, HK_X_OTHER},                           \
+  {"F_s", "N m", 1e-9, 1e6, 1.5, 1, HK_X_OTHER},                           \
+  {"v_s", "rad/s", 1e-9, 1e6, 1e-3, 1, HK_X_OTHER}
+
+/** The z* base F_s/sigma_0 (m or rad), for the classes' xscale. */
+static inline double hk_bristle_zbase(const hk_bristle *b) { return b->fs_si / b->s0_si; }
+
 #endif

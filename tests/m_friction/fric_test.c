@@ -72,6 +72,11 @@ double fric_rand_signal(uint64_t seed, double t, double tseg, double amp) {
   return amp * fric_rand(seed, (int64_t)floor(t / tseg + 1e-9));
 }
 
+void fric_osc_v(double t, double *u, void *ctx) {
+  (void)ctx;
+  u[0] = 0.05 * sin(2 * 3.141592653589793 * 2 * t) * (0.2 + t) + 0.003 * sin(90 * t);
+}
+
 /* ---- energy balance ---- */
 
 double fric_energy_residual(const hk_mt_scenario *sc, fric_pd_fn pd, void *ctx, double *work) {

@@ -26,6 +26,10 @@ double fric_rand(uint64_t seed, int64_t k);
 /** Piecewise-constant random signal: amplitude amp, segments of length tseg. */
 double fric_rand_signal(uint64_t seed, double t, double tseg, double amp);
 
+/** A velocity through zero with a growing amplitude (to ~0.06 m/s) and a fast ripple: the
+ *  cross-build scenario of the bristle models (hk_mt input signature). */
+void fric_osc_v(double t, double *u, void *ctx);
+
 /* ---- energy balance of a velocity-driven friction model (input v, output F) ---- */
 
 /** Net power F v - P_d [W] at SI state x (in the model's xscale units times scale) and v;

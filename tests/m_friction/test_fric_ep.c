@@ -121,15 +121,10 @@ static void test_partials(void **state) {
 
 static const double SOFT[7] = {1e4, 100.0, 0.4, 1.0, 1.5, 0.01, 0.5e-4};
 
-static void osc(double t, double *u, void *ctx) {
-  (void)ctx;
-  u[0] = 0.05 * sin(2 * 3.141592653589793 * 2 * t) * (0.2 + t) + 0.003 * sin(90 * t);
-}
-
 static void test_builds(void **state) {
   (void)state;
   static hk_mt_trace tr;
-  hk_mt_scenario sc = {.cls = &hk_elastoplastic_class, .p = SOFT, .input = osc, .method = HK_ROSENBROCK2, .h = 1e-4,
+  hk_mt_scenario sc = {.cls = &hk_elastoplastic_class, .p = SOFT, .input = fric_osc_v, .method = HK_ROSENBROCK2, .h = 1e-4,
                        .nsteps = 10000, .every = 50};
   hk_mt_run(&sc, &tr);
   hk_mt_check_builds(&sc, &tr, "fric_ep", ref_fric_ep);

@@ -181,15 +181,10 @@ static void test_partials(void **state) {
   }
 }
 
-static void osc(double t, double *u, void *ctx) {
-  (void)ctx;
-  u[0] = 0.05 * sin(2 * 3.141592653589793 * 2 * t) * (0.2 + t) + 0.003 * sin(90 * t);
-}
-
 static void test_builds(void **state) {
   (void)state;
   static hk_mt_trace tr;
-  hk_mt_scenario sc = {.cls = &hk_lugre_class, .p = SOFT, .input = osc, .method = HK_ROSENBROCK2, .h = 1e-4,
+  hk_mt_scenario sc = {.cls = &hk_lugre_class, .p = SOFT, .input = fric_osc_v, .method = HK_ROSENBROCK2, .h = 1e-4,
                        .nsteps = 10000, .every = 50};
   hk_mt_run(&sc, &tr);
   hk_mt_check_builds(&sc, &tr, "fric_lugre", ref_fric_lugre);
