@@ -53,13 +53,23 @@
 #endif
 #ifndef HK_ARENA_BYTES
 /** Instance storage a system keeps for models added without storage of their own. */
-#define HK_ARENA_BYTES 2048
+#define HK_ARENA_BYTES 4096
 #endif
 #ifndef HK_METHODS
 /** Integration methods compiled in, one bit per hk_method (bit 3 = rk4, bit 9 = rosenbrock2;
  *  see hk_integrator.h); the default is every method. A small target compiles only the ones
  *  its plants use, and asking for another is refused at init. */
 #define HK_METHODS 0x7FFu
+#endif
+#ifndef HK_MAX_YOPS
+/** Output calls in a system's evaluation plan: a model whose outputs depend on different
+ *  inputs can be called more than once per evaluation (a gear passes speed forward and torque
+ *  back), so the plan may hold more calls than models. */
+#define HK_MAX_YOPS (2 * HK_MAX_MODELS)
+#endif
+#ifndef HK_MAX_ROUTES
+/** Feedthrough inputs copied just before the output calls, over the whole plan. */
+#define HK_MAX_ROUTES (2 * HK_MAX_INPUTS)
 #endif
 #ifndef HK_MAX_NAME
 /** Longest dotted name, e.g. "motor.i_a", including the terminator. */

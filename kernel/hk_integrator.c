@@ -381,15 +381,14 @@ static void add_stage(int n, hk_acc *X, hk_real *x, hk_coef c1, const hk_real *k
 
 static unsigned step_rosenbrock(hk_integrator *it, const hk_ode *ode, hk_acc *X, hk_real *x) {
   int n = it->n;
-  hk_real *k1 = it->k[0], *k2 = it->k[1], *y = it->tmp, *jk = it->tmp2;
+  hk_real *k1 = it->k[0], *k2 = it->k[1], *y = it->tmp;
   ode->f(ode->ctx, x, k1);
   unsigned fl = prepare(it, ode, x, k1);
   if (fl) return fl;
   hk_lu_solve(it->lu, n, it->piv, k1);
   for (int q = 0; q < n; q++) y[q] = hk_coef_madd(x[q], it->ha[1][0], k1[q]);
   ode->f(ode->ctx, y, k2);
-  hk_matvec(it->jac, n, k1, jk);
-  for (int q = 0; q < n; q++) k2[q] = hk_coef_madd(k2[q], it->ha[2][0], jk[q]);
+  hk_coef_matvec_madd(k2, it->ha[2][0], it->jac, n, k1);
   hk_lu_solve(it->lu, n, it->piv, k2);
   finish(it, 2, n, X, x);
   return 0;

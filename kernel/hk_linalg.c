@@ -52,3 +52,29 @@ void hk_matvec(const hk_real *a, int n, const hk_real *x, hk_real *y) {
     y[i] = s;
   }
 }
+
+void hk_coef_matvec_madd(hk_real *y, hk_coef c, const hk_real *a, int n, const hk_real *x) {
+#if HK_ACC_IS_REAL
+  for (int i = 0; i < n; i++) {
+    hk_real s = HK_R(0);
+    for (int j = 0; j < n; j++) s = hk_madd(s, a[i * n + j], x[j]);
+    y[i] = hk_coef_madd(y[i], c, s);
+  }
+#else
+  /* s in Q(2F), t = s / 2^F in Q.F clamped to |t| <= 2^46 (beyond any hk_real result for a
+   * step-scaled c), then c t / 2^32 in two 16-bit halves of t so that no product overflows */
+  const int64_t lim = (int64_t)1 << 46;
+  for (int i = 0; i < n; i++) {
+    int64_t s = 0;
+    for (int j = 0; j < n; j++) {
+      int64_t p = (int64_t)a[i * n + j].v * x[j].v;
+      s += p;
+      if (s > lim << HK_FIX_FRAC || s < -(lim << HK_FIX_FRAC)) s = s > 0 ? lim << HK_FIX_FRAC : -(lim << HK_FIX_FRAC);
+    }
+    int64_t t = hk__rsh(s, HK_FIX_FRAC);
+    int64_t th = t >> 16, tl = t - th * 65536; /* t = th 2^16 + tl, 0 <= tl < 2^16 */
+    int64_t inner = c.v * th + hk__rsh(c.v * tl, 16);
+    y[i] = (hk_real){hk__sat((int64_t)y[i].v + hk__rsh(inner, 16))};
+  }
+#endif
+}

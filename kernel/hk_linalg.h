@@ -21,4 +21,10 @@ void hk_lu_solve(const hk_real *a, int n, const int *piv, hk_real *b);
  *  fixed point where the build allows). */
 void hk_matvec(const hk_real *a, int n, const hk_real *x, hk_real *y);
 
+/** y += c (a x), c a step-scaled coefficient: in fixed point a x stays in 64 bits until c has
+ *  scaled it, so a Jacobian times a stage derivative (1e3 1/s x 1e3 1/s) may exceed the hk_real
+ *  range while the product with c = h*gamma does not. Same bits as hk_matvec then
+ *  hk_coef_madd in the floating builds. */
+void hk_coef_matvec_madd(hk_real *y, hk_coef c, const hk_real *a, int n, const hk_real *x);
+
 #endif

@@ -300,26 +300,9 @@ void hk_sys_rhs(void *sys, const hk_real *x, hk_real *dx) {
 
 static int feeds_through(const hk_model_class *c, int k);
 
-/* the plan: flat arrays of calls, resolved once */
-static void build_plan(hk_system *s) {
-  int nr = 0;
-  s->n_yops = s->n_dxops = 0;
-  for (int o = 0; o < s->nm; o++) {
-    const hk_inst *in = &s->m[s->order[o]];
-    const hk_model_class *c = in->cls;
-    if (c->ny == 0) continue;
-    hk_op *op = &s->yops[s->n_yops++];
-    op->fn = c->outputs;
-    op->data = in->data;
-    op->x0 = in->x0, op->d0 = in->d0, op->u0 = in->u0, op->out = in->y0;
-    op->r0 = (uint16_t)nr;
-    for (int k = 0; k < c->nu; k++)
-      if (feeds_through(c, k)) {
-        s->rdst[nr] = (uint16_t)(in->u0 + k);
-        s->rsrc[nr++] = s->u_src[in->u0 + k];
-      }
-    op->r1 = (uint16_t)nr;
-  }
+/* the plan, second half: derivative calls, then the first routing of every input */
+static void build_dxplan(hk_system *s) {
+  s->n_dxops = 0;
   for (int i = 0; i < s->nm; i++) {
     const hk_inst *in = &s->m[i];
     if (in->cls->nx == 0) continue;
@@ -328,6 +311,8 @@ static void build_plan(hk_system *s) {
     op->data = in->data;
     op->x0 = in->x0, op->d0 = in->d0, op->u0 = in->u0, op->out = in->x0;
     op->r0 = op->r1 = 0;
+    op->model = (uint8_t)i;
+    op->pub = 0;
   }
   for (int i = 0; i < s->nin; i++) s->uin[i] = s->sig[s->u_src[i]];
 }
@@ -337,14 +322,16 @@ static void sys_jac(void *sys, const hk_real *x, hk_real *jac) {
   hk_system *s = sys;
   int n = s->nx;
   outputs_at(s, x);
-  /* pass 1, in evaluation order: dy/dX for every model output */
-  for (int o = 0; o < s->nm; o++) {
-    const hk_inst *in = &s->m[s->order[o]];
+  /* pass 1, in evaluation order: dy/dX for every model output, each at the call that makes
+   * it final (its sources' rows are done by then) */
+  for (int o = 0; o < s->n_yops; o++) {
+    const hk_inst *in = &s->m[s->yops[o].model];
     const hk_model_class *c = in->cls;
-    if (c->ny == 0) continue;
+    uint32_t pub = s->yops[o].pub;
     gather(s, in);
     c->partials(in->data, x + in->x0, s->d + in->d0, s->ubuf, s->pfx, s->pfu, s->pyx, s->pyu);
     for (int i = 0; i < c->ny; i++) {
+      if (!(pub & (1u << i))) continue;
       hk_real *row = s->dy[in->y0 + i];
       for (int q = 0; q < n; q++) row[q] = HK_R(0);
       for (int j = 0; j < c->nx; j++) row[in->x0 + j] = s->pyx[i * c->nx + j];
@@ -387,63 +374,96 @@ static int feeds_through(const hk_model_class *c, int k) {
   return 0;
 }
 
-static hk_status order_models(hk_system *s) {
-  /* edge a -> b when an output of a reaches a feedthrough input of b: a before b */
-  int indeg[HK_MAX_MODELS] = {0};
-  uint32_t succ[HK_MAX_MODELS] = {0};
-  for (int b = 0; b < s->nm; b++) {
-    const hk_inst *in = &s->m[b];
-    for (int k = 0; k < in->cls->nu; k++) {
-      int a = s->sig_model[s->u_src[in->u0 + k]];
-      if (a < 0 || !feeds_through(in->cls, k)) continue;
-      if (a == b) FAIL(HK_ELOOP, "algebraic loop: %s feeds through to itself", in->name);
-      if (!(succ[a] & (1u << b))) succ[a] |= 1u << b, indeg[b]++;
-    }
+/* output i of instance in waits for input k */
+static int waits_for(const hk_model_class *c, int i, int k) {
+  return c->feedthrough != NULL && (c->feedthrough[i] >> k & 1u);
+}
+
+/* an unpublished model output that output signal `sig` waits for, or -1 */
+static int pending_source(const hk_system *s, const uint8_t *pub, int sig) {
+  int mi = s->sig_model[sig];
+  const hk_inst *in = &s->m[mi];
+  int i = sig - in->y0;
+  for (int k = 0; k < in->cls->nu; k++) {
+    int src = s->u_src[in->u0 + k];
+    if (waits_for(in->cls, i, k) && !pub[src]) return src;
   }
-  int done = 0;
-  uint32_t placed = 0;
-  while (done < s->nm) {
-    int pick = -1;
-    for (int i = 0; i < s->nm && pick < 0; i++)
-      if (!(placed & (1u << i)) && indeg[i] == 0) pick = i;
-    if (pick < 0) {
-      /* what is left contains a cycle: walk predecessors from one node to find it */
-      char buf[HK_MSG_LEN];
-      size_t len = 0;
-      int cur = -1;
-      for (int i = 0; i < s->nm && cur < 0; i++)
-        if (!(placed & (1u << i))) cur = i;
-      int seen[HK_MAX_MODELS];
-      for (int i = 0; i < s->nm; i++) seen[i] = -1;
-      int step = 0;
-      while (seen[cur] < 0) {
-        seen[cur] = step++;
-        int pred = -1;
-        for (int a = 0; a < s->nm && pred < 0; a++)
-          if (!(placed & (1u << a)) && (succ[a] & (1u << cur))) pred = a;
-        cur = pred;
+  return -1;
+}
+
+/* The output plan, output by output: repeatedly call, in instance order, each model some of
+ * whose outputs have all their feedthrough inputs final; that call makes those outputs final
+ * (a model can be called again for the rest, so a gear passing speed forward and torque back
+ * is no loop). No progress means a true algebraic loop: walk back from a waiting output to
+ * the cycle and name its models. At most one call per output: bounded. */
+static hk_status schedule_outputs(hk_system *s) {
+  uint8_t pub[HK_MAX_SIGNALS];
+  int left = 0, nr = 0;
+  for (int q = 0; q < s->nsig; q++) {
+    pub[q] = s->sig_model[q] < 0;
+    left += !pub[q];
+  }
+  s->n_yops = 0;
+  while (left > 0) {
+    int progress = 0;
+    for (int mi = 0; mi < s->nm; mi++) {
+      const hk_inst *in = &s->m[mi];
+      const hk_model_class *c = in->cls;
+      uint32_t ready = 0;
+      for (int i = 0; i < c->ny; i++) {
+        if (pub[in->y0 + i]) continue;
+        int ok = 1;
+        for (int k = 0; k < c->nu && ok; k++)
+          if (waits_for(c, i, k) && !pub[s->u_src[in->u0 + k]]) ok = 0;
+        if (ok) ready |= 1u << i;
       }
-      /* cur is on the cycle; list it */
-      int start = cur;
-      buf[0] = 0;
-      do {
-        size_t l = strlen(s->m[cur].name);
-        if (len + l + 4 < sizeof buf) {
-          if (len) memcpy(buf + len, " <- ", 4), len += 4;
-          memcpy(buf + len, s->m[cur].name, l + 1);
-          len += l;
+      if (!ready) continue;
+      if (s->n_yops >= HK_MAX_YOPS) FAIL(HK_ENOSPACE, "evaluation plan: more than HK_MAX_YOPS = %d output calls", HK_MAX_YOPS);
+      hk_op *op = &s->yops[s->n_yops++];
+      op->fn = c->outputs;
+      op->data = in->data;
+      op->x0 = in->x0, op->d0 = in->d0, op->u0 = in->u0, op->out = in->y0;
+      op->model = (uint8_t)mi;
+      op->pub = ready;
+      op->r0 = (uint16_t)nr;
+      for (int k = 0; k < c->nu; k++)
+        if (feeds_through(c, k)) {
+          if (nr >= HK_MAX_ROUTES) FAIL(HK_ENOSPACE, "evaluation plan: more than HK_MAX_ROUTES = %d routings", HK_MAX_ROUTES);
+          s->rdst[nr] = (uint16_t)(in->u0 + k);
+          s->rsrc[nr++] = s->u_src[in->u0 + k];
         }
-        int pred = -1;
-        for (int a = 0; a < s->nm && pred < 0; a++)
-          if (!(placed & (1u << a)) && (succ[a] & (1u << cur)) && seen[a] >= 0) pred = a;
-        cur = pred;
-      } while (cur != start && cur >= 0);
-      FAIL(HK_ELOOP, "algebraic loop between models: %s", buf);
+      op->r1 = (uint16_t)nr;
+      for (int i = 0; i < c->ny; i++)
+        if (ready & (1u << i)) pub[in->y0 + i] = 1, left--;
+      progress = 1;
     }
-    placed |= 1u << pick;
-    s->order[done++] = (uint8_t)pick;
-    for (int b = 0; b < s->nm; b++)
-      if (succ[pick] & (1u << b)) indeg[b]--;
+    if (progress) continue;
+    /* a loop: from any waiting output, follow waiting sources until one repeats */
+    int cur = -1;
+    for (int q = 0; q < s->nsig && cur < 0; q++)
+      if (!pub[q]) cur = q;
+    int16_t seen[HK_MAX_SIGNALS];
+    for (int q = 0; q < s->nsig; q++) seen[q] = 0;
+    while (!seen[cur]) {
+      seen[cur] = 1;
+      cur = pending_source(s, pub, cur);
+    }
+    char buf[HK_MSG_LEN];
+    size_t len = 0;
+    int start = cur, last = -1;
+    buf[0] = 0;
+    do {
+      int mi = s->sig_model[cur];
+      size_t l = strlen(s->m[mi].name);
+      if (mi != last && len + l + 4 < sizeof buf) {
+        if (len) memcpy(buf + len, " <- ", 4), len += 4;
+        memcpy(buf + len, s->m[mi].name, l + 1);
+        len += l;
+      }
+      last = mi;
+      cur = pending_source(s, pub, cur);
+    } while (cur != start);
+    FAIL(HK_ELOOP, "algebraic loop between models: %s", buf);
   }
   return HK_OK;
 }
@@ -459,9 +479,9 @@ hk_status hk_sys_finalize(hk_system *s, hk_method m, double h, double t0, const 
              s->m[i].cls->u[k].name);
   if (!(t0 == t0) || t0 - t0 != 0) FAIL(HK_EINVAL, "start time t0 = %g: not finite", t0);
   if ((unsigned)policy > HK_GUARD_RESET) FAIL(HK_EINVAL, "guard policy %d: unknown", (int)policy);
-  hk_status st = order_models(s);
+  hk_status st = schedule_outputs(s);
   if (st != HK_OK) return st;
-  build_plan(s);
+  build_dxplan(s);
   int analytic = 1;
   for (int i = 0; i < s->nm; i++)
     if (s->m[i].cls->partials == NULL) analytic = 0;

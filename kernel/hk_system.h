@@ -2,8 +2,9 @@
  *
  * A system holds model instances (caller-owned storage) and connections: output to input,
  * external input to input, output to external output, constant to input. hk_sys_finalize
- * computes a static evaluation order from the models' direct feedthrough and refuses an
- * algebraic loop naming the models in it. Names (`motor.i_a`) are resolved at configuration
+ * computes a static evaluation order output by output from the models' direct feedthrough
+ * masks (so a gear that passes speed one way and torque the other is no loop) and refuses a
+ * true algebraic loop naming the models in it. Names (`motor.i_a`) are resolved at configuration
  * time; while stepping, everything is addressed by index.
  *
  * The step can be split: hk_sys_step1 computes the outputs at the current state, the caller
@@ -68,6 +69,8 @@ typedef struct hk_op {
   const void *data;
   uint16_t x0, d0, u0, out; /* first state, discrete state, input; first output signal or state */
   uint16_t r0, r1;          /* feedthrough inputs to route first: rdst/rsrc[r0..r1) */
+  uint8_t model;            /* the instance called */
+  uint32_t pub;             /* outputs whose values this call makes final (bit i: output i) */
 } hk_op;
 
 /** A saved state: restore it to repeat a test case from the same point. */
@@ -81,20 +84,20 @@ typedef struct hk_sys_snap {
 typedef struct hk_system {
   int nm, nx, nd, nsig, nin, np, n_ext_in, n_ext_out;
   hk_inst m[HK_MAX_MODELS];
-  uint8_t order[HK_MAX_MODELS];
   int16_t u_src[HK_MAX_INPUTS];   /* signal read by each model input, -1 unconnected */
   int16_t sig_model[HK_MAX_SIGNALS]; /* model that writes a signal, -1 external/constant */
   double sig_scale[HK_MAX_SIGNALS];
   const char *sig_unit[HK_MAX_SIGNALS];
   hk_real sig[HK_MAX_SIGNALS];
   hk_real ubuf[HK_MODEL_MAX_INPUTS];
-  /* the evaluation plan: outputs in order (routing feedthrough inputs just before each), then
+  /* the evaluation plan: output calls ordered output by output (routing feedthrough inputs
+   * just before each; a model may be called again once more of its inputs are final), then
    * every input routed in one flat pass, then the derivatives */
-  hk_op yops[HK_MAX_MODELS], dxops[HK_MAX_MODELS];
+  hk_op yops[HK_MAX_YOPS], dxops[HK_MAX_MODELS];
   int n_yops, n_dxops;
   hk_real uin[HK_MAX_INPUTS];
-  uint16_t rdst[HK_MAX_INPUTS];
-  int16_t rsrc[HK_MAX_INPUTS];
+  uint16_t rdst[HK_MAX_ROUTES];
+  int16_t rsrc[HK_MAX_ROUTES];
   char ext_in_name[HK_MAX_EXT][HK_MAX_NAME];
   int16_t ext_in_sig[HK_MAX_EXT];
   char ext_out_name[HK_MAX_EXT][HK_MAX_NAME];

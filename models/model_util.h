@@ -2,6 +2,8 @@
 #ifndef HK_MODEL_UTIL_H
 #define HK_MODEL_UTIL_H
 
+#include <math.h>
+
 #include "hk_model.h"
 #include "hk_real.h"
 
@@ -15,6 +17,37 @@ static inline hk_status hk_coef_check(hk_real *out, double v, const char *what, 
   }
   *out = hk_from_double(v);
   return HK_OK;
+}
+
+/* ---- init-time double helpers (the fixed build links no libm: tests/kernel/no_libm.cmake) --- */
+
+/** Smaller of two doubles (init time). */
+static inline double hk_dmin(double a, double b) { return a < b ? a : b; }
+
+/** Square root of a double at init time: libm's in the floating builds; in the fixed build
+ *  Newton's iteration from a power-of-4 scaling (within 1 ulp; bounded loops), since no libm
+ *  is linked there. */
+static inline double hk_dsqrt(double v) {
+#if HK_SCALAR == HK_SCALAR_FIXED
+  if (!(v > 0) || v > 1.7e308) return v == 0 ? 0.0 : (v > 0 ? v : (v - v) / (v - v));
+  double x = v, sc = 1.0;
+  for (int i = 0; i < 600 && x >= 4.0; i++) x *= 0.25, sc *= 2.0;
+  for (int i = 0; i < 600 && x < 1.0; i++) x *= 4.0, sc *= 0.5;
+  double r = 1.5; /* sqrt of [1, 4) is in [1, 2) */
+  for (int i = 0; i < 6; i++) r = 0.5 * (r + x / r);
+  return r * sc;
+#else
+  return sqrt(v);
+#endif
+}
+
+/** The power of two nearest sqrt(k) in the log sense, k > 0 (init time, no libm): an exact
+ *  scaling factor that splits a coefficient k into two halves that both fit. */
+static inline double hk_dpow2_sqrt(double k) {
+  double p = 1.0;
+  for (int i = 0; i < 600 && p * p * 2.0 < k; i++) p *= 2.0;
+  for (int i = 0; i < 600 && p * p > k * 2.0; i++) p *= 0.5;
+  return p;
 }
 
 /* ---- wrapped angles (catalogue §0.2 item 7) -------------------------------------------- */

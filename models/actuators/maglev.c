@@ -42,10 +42,10 @@ static hk_status init(void *inst, const double *p, hk_msg *msg) {
   m->m = mass, m->g = g, m->zd = zd, m->z0 = z0;
   m->mu_an2 = MU_0 * a * n * n;
   m->zb = zd + z0;
-  m->vb = sqrt(g * m->zb);
-  m->id = sqrt(2 * mass * g / m->mu_an2) * m->zb; /* (3.194) */
+  m->vb = hk_dsqrt(g * m->zb);
+  m->id = hk_dsqrt(2 * mass * g / m->mu_an2) * m->zb; /* (3.194) */
   double ld = m->mu_an2 / m->zb;
-  hk_status st = hk_coef_check(&m->wb, sqrt(g / m->zb), "sqrt(g/(z_d+z_0))", msg);
+  hk_status st = hk_coef_check(&m->wb, hk_dsqrt(g / m->zb), "sqrt(g/(z_d+z_0))", msg);
   if (st == HK_OK) st = hk_coef_check(&m->z0s, z0 / m->zb, "z_0/(z_d+z_0)", msg);
   if (st == HK_OK) st = hk_coef_check(&m->zfs, zf / m->zb, "z_f/(z_d+z_0)", msg);
   if (st == HK_OK) st = hk_coef_check(&m->inv_li, 1 / (ld * m->id), "1/(L(z_d) i_d)", msg);

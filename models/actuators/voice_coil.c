@@ -34,7 +34,7 @@ static const hk_var ps[] = {
 static hk_status init(void *inst, const double *p, hk_msg *msg) {
   hk_voice_coil *c = inst;
   double m = p[0], b = p[1], k = p[2], r = p[3], l = p[4], ke = p[5], ur = p[6];
-  double wn = sqrt(k / m);
+  double wn = hk_dsqrt(k / m);
   c->m = m, c->k = k, c->l = l;
   c->ib = ur / r;
   c->xb = ke * c->ib / k;

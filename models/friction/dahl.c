@@ -24,7 +24,7 @@ static const hk_var ps_rot[] = {
 static hk_status init(void *inst, const double *p, hk_msg *msg) {
   hk_dahl *m = inst;
   double k = p[0] / p[1];
-  double hi = ldexp(1.0, (int)lround(0.5 * log2(k))); /* a power of two: exact scaling */
+  double hi = hk_dpow2_sqrt(k); /* a power of two: exact scaling */
   hk_status st = hk_coef_check(&m->k_hi, hi, "sigma/F_c (factor 1)", msg);
   if (st == HK_OK) st = hk_coef_check(&m->k_lo, k / hi, "sigma/F_c (factor 2)", msg);
   if (st == HK_OK) st = hk_coef_check(&m->fc, p[1], "F_c", msg);

@@ -62,7 +62,7 @@ static inline hk_status hk_stribeck_init(hk_stribeck *c, double fc, double fs, d
    * where |v|/v_s itself would saturate (s < 1e-9 there in Q15.16; nowhere in float/double) */
   double big = 0.99 * hk_to_double(HK_REAL_MAX);
   double cut = c->form == HK_STRIBECK_HESS_SOOM ? big * vs : 6.0 * vs;
-  c->vcut = hk_from_double(fmin(cut, big));
+  c->vcut = hk_from_double(hk_dmin(cut, big));
   return st;
 }
 

@@ -13,12 +13,9 @@
  * Both outputs feed through (w_out from w_in, T_in from T_out, masks per output); no port-level
  * loop arises as long as one side ends in a state that is a speed (an inertia) and the other
  * in a state that gives a torque (a compliant coupling).
- * Kernel limit (hk_sys_finalize orders models, not ports): when the output side is a coupling
- * whose torque feeds through from the speed (elastic_shaft: the damper), one gear instance
- * connected both ways is a model-level cycle gear -> shaft -> gear and is refused as an
- * algebraic loop. Until the kernel orders outputs, use two instances with the same n: one
- * carries the speed (w_in -> w_out, T_out held at 0), the other the torque (T_out -> T_in,
- * w_in held at 0); tests/m_mech/test_mech_gear.c builds motor -> gear -> shaft -> load so.
+ * One gear instance connected both ways (motor -> gear -> elastic_shaft -> gear -> motor) is
+ * fine: hk_sys_finalize orders outputs, not models, and calls the gear twice per evaluation
+ * (tests/system/test_system.c, test_gear_port_order).
  * Why no rigid gear between two inertias: the load speed would then be n times a state, not a
  * state of its own, and the two inertias merge into J_m + n^2 J_L (3.12) - a model of its own,
  * not a connection. The gear is therefore meant to sit between an inertia and a compliance

@@ -10,14 +10,14 @@
 
 #include <string.h>
 
-/* how input k of model mi is read inside the generated function; `ready` marks models whose
- * outputs are computed already (inputs from later models are unused by a model's outputs,
- * since its feedthrough mask says so, and are passed as 0 there) */
+/* how input k of model mi is read inside the generated function; `ready` marks signals
+ * computed already (an input not computed yet is unused by the outputs this call makes
+ * final, since the feedthrough masks say so, and is passed as 0 there) */
 static void input_expr(FILE *f, const hk_system *s, int mi, int k, const int *ready) {
   int sig = s->u_src[s->m[mi].u0 + k], src = s->sig_model[sig];
   if (src < 0)
     fprintf(f, "c->sig[%d]", sig);
-  else if (ready && !ready[src])
+  else if (ready && !ready[sig])
     fprintf(f, "HK_R(0)");
   else
     fprintf(f, "y%d[%d]", src, sig - s->m[src].y0);
@@ -40,18 +40,19 @@ static void call(FILE *f, const hk_system *s, int mi, const char *fn, const char
   fprintf(f, "  }\n");
 }
 
-/* every model's outputs in the system's evaluation order, into y<model>[] */
+/* every model's outputs in the system's evaluation plan (a model may be called twice), into
+ * y<model>[] */
 static void outputs(FILE *f, const hk_system *s) {
   for (int i = 0; i < s->nm; i++)
     if (s->m[i].cls->ny > 0) fprintf(f, "  hk_real y%d[%d];\n", i, s->m[i].cls->ny);
-  int ready[HK_MAX_MODELS] = {0};
-  for (int o = 0; o < s->nm; o++) {
-    int mi = s->order[o];
-    if (s->m[mi].cls->ny == 0) continue;
+  int ready[HK_MAX_SIGNALS] = {0};
+  for (int o = 0; o < s->n_yops; o++) {
+    int mi = s->yops[o].model;
     char out[16];
     snprintf(out, sizeof out, "y%d", mi);
     call(f, s, mi, "y", out, ready);
-    ready[mi] = 1;
+    for (int i = 0; i < s->m[mi].cls->ny; i++)
+      if (s->yops[o].pub & (1u << i)) ready[s->m[mi].y0 + i] = 1;
   }
 }
 
