@@ -7,6 +7,18 @@
 /** The mass-spring-damper plant. */
 extern const hk_plant hk_plant_msd;
 
+/** The servo plant: DC motor, gear, elastic shaft, load with LuGre friction, encoder. */
+extern const hk_plant hk_plant_servo;
+/** The induction drive: induction motor on a 50 Hz supply, load with Karnopp friction. */
+extern const hk_plant hk_plant_induction_drive;
+
+/** The servo's nominal parameters (SI), in each model's table order. */
+extern const double hk_servo_p_motor[6], hk_servo_p_gear[1], hk_servo_p_shaft[2], hk_servo_p_load[2],
+    hk_servo_p_fric[6];
+/** Build the servo with the given rotational friction class (its parameters hk_servo_p_fric):
+ *  the plant uses friction/lugre_step.h; tests compare it with friction/lugre.h. */
+hk_status hk_servo_build(hk_system *s, const hk_model_class *friction);
+
 /** Every built-in plant, NULL-terminated. */
 extern const hk_plant *const hk_plants[];
 

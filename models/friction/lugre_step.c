@@ -1,0 +1,82 @@
+/* lugre_step.c - seed §5.3.4-5.3.5 (F6), the bristle state advanced exactly per step. */
+#include "friction/lugre_step.h"
+
+#include "hk_math.h"
+#include "model_util.h"
+
+static const hk_var xs[] = {HK_BRISTLE_X}, us[] = {HK_BRISTLE_U}, ys[] = {HK_BRISTLE_Y};
+static const hk_var ps[] = {HK_BRISTLE_PARAMS};
+static const hk_var xs_rot[] = {HK_BRISTLE_X_ROT}, us_rot[] = {HK_BRISTLE_U_ROT}, ys_rot[] = {HK_BRISTLE_Y_ROT};
+static const hk_var ps_rot[] = {HK_BRISTLE_PARAMS_ROT};
+static const uint32_t feed[] = {0x1u};
+
+static hk_status init(void *inst, const double *p, hk_msg *msg) {
+  hk_lugre_step *m = inst;
+  m->ah = HK_R(0);
+  return hk_bristle_init(&m->b, p, msg);
+}
+
+static hk_status set_step(void *inst, double h, hk_msg *msg) {
+  hk_lugre_step *m = inst;
+  /* sigma_0 v_s / F_s times h, from the SI values (b.a holds the same product per second) */
+  double ah = hk_to_double(m->b.a) * h;
+  if (!(ah >= 1.0 / 4096)) {
+    hk_msgf(msg, "sigma_0 v_s h/F_s = %g: below 2^-12, the exponent would lose its resolution (larger h or v_s)", ah);
+    return HK_EINVAL;
+  }
+  return hk_coef_check(&m->ah, ah, "sigma_0 v_s h/F_s", msg);
+}
+
+static void outputs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *y) {
+  hk_lugre_step_y(inst, x, d, u, y);
+}
+
+static void derivs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *dx) {
+  hk_lugre_step_dx(inst, x, d, u, dx);
+}
+
+/* z* <- z*_ss + (z* - z*_ss) e^{-a h |v*| / g*}, z*_ss = g* sgn v (per-unit of F_s/sigma_0) */
+static void update(const void *inst, hk_real *x, int32_t *d, const hk_real *u) {
+  const hk_lugre_step *m = inst;
+  (void)d;
+  hk_bristle_pt q = hk_bristle_at(&m->b, x[0], u[0]);
+  if (hk_eq(q.vs, HK_R(0))) return; /* at rest: dz/dt = v = 0 */
+  hk_real e = hk_div(hk_mul(m->ah, hk_abs(q.vs)), q.g);
+  hk_real zss = hk_lt(u[0], HK_R(0)) ? hk_neg(q.g) : q.g;
+  hk_real f = hk_gt(e, HK_R(11)) ? HK_R(0) : hk_exp(hk_neg(e));
+  x[0] = hk_madd(zss, hk_sub(x[0], zss), f);
+}
+
+static void partials(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *fx,
+                     hk_real *fu, hk_real *yx, hk_real *yu) {
+  const hk_lugre_step *m = inst;
+  (void)d;
+  hk_bristle_pt q = hk_bristle_at(&m->b, x[0], u[0]);
+  hk_real iz, iv;
+  hk_bristle_dinner(&m->b, &q, HK_R(1), HK_R(0), HK_R(0), u[0], &iz, &iv);
+  fx[0] = HK_R(0), fu[0] = HK_R(0);
+  yx[0] = hk_madd(m->b.fs, m->b.c1, iz);
+  yu[0] = hk_madd(m->b.s2, m->b.c1, iv);
+}
+
+static double energy(const void *inst, const hk_real *x, const int32_t *d) {
+  (void)d;
+  return hk_bristle_energy(&((const hk_lugre_step *)inst)->b, x[0]);
+}
+
+static double xscale(const void *inst, int i) {
+  (void)i;
+  return hk_bristle_zbase(&((const hk_lugre_step *)inst)->b);
+}
+
+#define HK_LUGRE_STEP_CLASS(NAME, X, U, Y, P)                                                          \
+  {                                                                                                  \
+    .name = NAME, .section = "§5.3.4-5.3.5 (F6), exact bristle step", .header = "friction/lugre_step.h", \
+    .cname = "lugre_step", .nx = 1, .nu = 1, .ny = 1, .np = 6, .nd = 0, .x = X, .u = U, .y = Y, .p = P,  \
+    .feedthrough = feed, .size = sizeof(hk_lugre_step), .init = init, .outputs = outputs,              \
+    .derivs = derivs, .partials = partials, .update = update, .energy = energy, .xscale = xscale,     \
+    .set_step = set_step,                                                                            \
+  }
+
+const hk_model_class hk_lugre_step_class = HK_LUGRE_STEP_CLASS("lugre_step", xs, us, ys, ps);
+const hk_model_class hk_lugre_step_rot_class = HK_LUGRE_STEP_CLASS("lugre_step_rot", xs_rot, us_rot, ys_rot, ps_rot);

@@ -1,0 +1,92 @@
+/* servo.c - the servo plant: a DC motor through a gear and an elastic shaft onto a load with
+ * LuGre friction, driven by its armature voltage and read back through an encoder and a noisy
+ * current sensor, the way a servo test bench has it.
+ *
+ *   u_a -> motor (E5) -w_m-> gear (E2, n = 0.1) -w_out-> shaft (E7 coupling) <-w- load (E1)
+ *          motor.T_L <-T_in- gear <-T_out- shaft.T -> load.T;  load.w -> friction (F6) -> load.T_L
+ *   load.theta -> encoder (4096 counts/rev, speed over 1 ms);  motor.i_a -> noise (0.01 A, seed 1)
+ *
+ * Parameters (SI): motor R_a = 1, L_a = 1e-3, K = 0.05, J_m = 1e-4 (ANCHORS.md's servo4 motor);
+ * gear n = 0.1; shaft K_s = 50 N m/rad, D_s = 0.01; load J_L = 1e-2 (n^2 J_L = J_m), B_L = 1e-3;
+ * LuGre on the load (ANCHORS.md's servo5 kind of contact, scaled to the geared load):
+ * sigma_0 = 1e3 N m/rad, sigma_1 = 0.01, sigma_2 = 0.01 N m s/rad (passive: sigma_1 <=
+ * sigma_2 F_c/(F_s - F_c) = 0.0167, (5.54)), F_c = 0.05, F_s = 0.08 N m, w_s = 0.05 rad/s.
+ * At 12 V the load turns at about 23 rad/s.
+ *
+ * Default method RK4 at h = 1e-4 s, in every build, and why: the LuGre bristle rate
+ * sigma_0 |w|/g(w) is about 3e5 1/s at 23 rad/s (h lambda = 30), beyond every explicit method,
+ * and in Q15.16 neither the bristle derivative (two terms of 1e5-1e6 that cancel) nor its
+ * Jacobian fits, so Rosenbrock on lugre.h is no answer there either. The friction therefore
+ * is friction/lugre_step.h: the bristle state advanced exactly over each step with the speed
+ * frozen (unconditionally stable, |sigma_0 z| <= F_s by construction), which leaves the plant
+ * with modes RK4 resolves at 1e-4: the electrical pole R_a/L_a = 1e3 1/s (h lambda = 0.1), the
+ * shaft at about 100 rad/s, the pre-sliding ring sqrt(sigma_0/J_L) = 316 rad/s. The splitting
+ * costs first order in h in the bristle coupling; tests/plants/test_plants.c measures it
+ * against the continuous LuGre (lugre.h) run with Rosenbrock at a fine step in double.
+ * Rosenbrock2 works on this plant too (double and float; the bristle update is the same).
+ */
+#include "friction/lugre_step.h"
+#include "mechanics/elastic_shaft.h"
+#include "mechanics/gear.h"
+#include "mechanics/rigid_shaft.h"
+#include "motors/dc_motor.h"
+#include "plants/plants.h"
+#include "sensors/encoder.h"
+#include "sensors/noise.h"
+
+/** The servo's nominal parameters (SI), in each model's table order. */
+const double hk_servo_p_motor[6] = {1.0, 1e-3, 0.05, 1e-4, 0.0, 12.0};
+const double hk_servo_p_gear[1] = {0.1};
+const double hk_servo_p_shaft[2] = {50.0, 0.01};
+const double hk_servo_p_load[2] = {1e-2, 1e-3};
+const double hk_servo_p_fric[6] = {1e3, 0.01, 0.01, 0.05, 0.08, 0.05};
+static const double p_enc[3] = {4096, 16, 1e-3};
+static const double p_noise[4] = {0.01, 1, 0, 1};
+
+hk_status hk_servo_build(hk_system *s, const hk_model_class *friction) {
+  hk_status st = hk_sys_add(s, &hk_dc_motor_class, "motor", NULL, 0, hk_servo_p_motor);
+  if (st == HK_OK) st = hk_sys_add(s, &hk_gear_class, "gear", NULL, 0, hk_servo_p_gear);
+  if (st == HK_OK) st = hk_sys_add(s, &hk_elastic_shaft_class, "shaft", NULL, 0, hk_servo_p_shaft);
+  if (st == HK_OK) st = hk_sys_add(s, &hk_rigid_shaft_class, "load", NULL, 0, hk_servo_p_load);
+  if (st == HK_OK) st = hk_sys_add(s, friction, "friction", NULL, 0, hk_servo_p_fric);
+  if (st == HK_OK) st = hk_sys_add(s, &hk_encoder_class, "encoder", NULL, 0, p_enc);
+  if (st == HK_OK) st = hk_sys_add(s, &hk_noise_A_class, "i_sensor", NULL, 0, p_noise);
+  if (st == HK_OK) st = hk_sys_input(s, "u_a", "motor.u_a");
+  if (st == HK_OK) st = hk_sys_connect(s, "motor.w_m", "gear.w_in");
+  if (st == HK_OK) st = hk_sys_connect(s, "gear.w_out", "shaft.w_a");
+  if (st == HK_OK) st = hk_sys_connect(s, "load.w", "shaft.w_b");
+  if (st == HK_OK) st = hk_sys_connect(s, "shaft.T", "gear.T_out");
+  if (st == HK_OK) st = hk_sys_connect(s, "gear.T_in", "motor.T_L");
+  if (st == HK_OK) st = hk_sys_connect(s, "shaft.T", "load.T");
+  if (st == HK_OK) st = hk_sys_connect(s, "load.w", "friction.w");
+  if (st == HK_OK) st = hk_sys_connect(s, "friction.T", "load.T_L");
+  if (st == HK_OK) st = hk_sys_connect(s, "load.theta", "encoder.theta");
+  if (st == HK_OK) st = hk_sys_connect(s, "motor.i_a", "i_sensor.y");
+  if (st == HK_OK) st = hk_sys_output(s, "theta_enc", "encoder.theta_q");
+  if (st == HK_OK) st = hk_sys_output(s, "w_enc", "encoder.w_q");
+  if (st == HK_OK) st = hk_sys_output(s, "count", "encoder.count");
+  if (st == HK_OK) st = hk_sys_output(s, "i_meas", "i_sensor.y_m");
+  if (st == HK_OK) st = hk_sys_output(s, "i_a", "motor.i_a");
+  if (st == HK_OK) st = hk_sys_output(s, "w_m", "motor.w_m");
+  if (st == HK_OK) st = hk_sys_output(s, "w_L", "load.w");
+  if (st == HK_OK) st = hk_sys_output(s, "T_shaft", "shaft.T");
+  if (st == HK_OK) st = hk_sys_output(s, "T_f", "friction.T");
+  return st;
+}
+
+static hk_status build(hk_system *s) { return hk_servo_build(s, &hk_lugre_step_rot_class); }
+
+static void defaults(hk_system *s) { hk_sys_set_input(s, hk_sys_find_input(s, "u_a"), HK_R(12)); }
+
+#define SERVO_FLOAT (HK_ALL_METHODS & ~HK_M(HK_VERLET))
+#define SERVO_FIXED (HK_M(HK_EULER) | HK_M(HK_HEUN) | HK_M(HK_MIDPOINT) | HK_M(HK_RK4) | HK_M(HK_DOPRI5))
+
+const hk_plant hk_plant_servo = {
+    "servo",
+    "DC motor, 10:1 gear, elastic shaft, load with LuGre friction; 12 V in, encoder and current out",
+    {SERVO_FLOAT, SERVO_FLOAT, SERVO_FIXED},
+    HK_RK4,
+    1e-4,
+    2.0,
+    build,
+    defaults};
