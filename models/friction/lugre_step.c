@@ -1,7 +1,6 @@
-/* lugre_step.c - seed §5.3.4-5.3.5 (F6), the bristle state advanced exactly per step. */
+/* lugre_step.c - seed §5.3.4-5.3.5 (F6), the bristle rate fitted to the step. */
 #include "friction/lugre_step.h"
 
-#include "hk_math.h"
 #include "model_util.h"
 
 static const hk_var xs[] = {HK_BRISTLE_X}, us[] = {HK_BRISTLE_U}, ys[] = {HK_BRISTLE_Y};
@@ -24,6 +23,12 @@ static hk_status set_step(void *inst, double h, hk_msg *msg) {
     hk_msgf(msg, "sigma_0 v_s h/F_s = %g: below 2^-12, the exponent would lose its resolution (larger h or v_s)", ah);
     return HK_EINVAL;
   }
+#if HK_SCALAR == HK_SCALAR_FIXED
+  if (h < 6.7e-5) {
+    hk_msgf(msg, "step h = %g s: the fitted bristle rate reaches 2/h, beyond Q15.16 below h = 6.7e-5 s", h);
+    return HK_EINVAL;
+  }
+#endif
   return hk_coef_check(&m->ah, ah, "sigma_0 v_s h/F_s", msg);
 }
 
@@ -35,28 +40,24 @@ static void derivs(const void *inst, const hk_real *x, const int32_t *d, const h
   hk_lugre_step_dx(inst, x, d, u, dx);
 }
 
-/* z* <- z*_ss + (z* - z*_ss) e^{-a h |v*| / g*}, z*_ss = g* sgn v (per-unit of F_s/sigma_0) */
-static void update(const void *inst, hk_real *x, int32_t *d, const hk_real *u) {
-  const hk_lugre_step *m = inst;
-  (void)d;
-  hk_bristle_pt q = hk_bristle_at(&m->b, x[0], u[0]);
-  if (hk_eq(q.vs, HK_R(0))) return; /* at rest: dz/dt = v = 0 */
-  hk_real e = hk_div(hk_mul(m->ah, hk_abs(q.vs)), q.g);
-  hk_real zss = hk_lt(u[0], HK_R(0)) ? hk_neg(q.g) : q.g;
-  hk_real f = hk_gt(e, HK_R(11)) ? HK_R(0) : hk_exp(hk_neg(e));
-  x[0] = hk_madd(zss, hk_sub(x[0], zss), f);
-}
-
 static void partials(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *fx,
                      hk_real *fu, hk_real *yx, hk_real *yu) {
   const hk_lugre_step *m = inst;
   (void)d;
   hk_bristle_pt q = hk_bristle_at(&m->b, x[0], u[0]);
-  hk_real iz, iv;
+  hk_real iz, iv, phi, dphi, xh;
+  hk_real inner = hk_lugre_step_inner(m, &q, &phi, &dphi, &xh);
   hk_bristle_dinner(&m->b, &q, HK_R(1), HK_R(0), HK_R(0), u[0], &iz, &iv);
-  fx[0] = HK_R(0), fu[0] = HK_R(0);
-  yx[0] = hk_madd(m->b.fs, m->b.c1, iz);
-  yu[0] = hk_madd(m->b.s2, m->b.c1, iv);
+  /* inner_f = phi(x) inner0 with x = ah |v*|/g* (independent of z*):
+   * d/dz* = phi iz;  d/dv = phi iv + inner0 phi' dx/dv,  dx/dv = ah sgn v (inv_vs/g* - |v*| g*'/g*^2) */
+  hk_real inner0 = hk_sub(q.vs, q.w);
+  hk_real dxdv = hk_mul(hk_mul(m->ah, hk_sign(u[0])),
+                        hk_sub(hk_div(m->b.g.inv_vs, q.g), hk_mul(hk_div(hk_abs(q.vs), q.g), hk_div(q.dg, q.g))));
+  hk_real fz = hk_mul(phi, iz), fv = hk_madd(hk_mul(phi, iv), hk_mul(inner0, dphi), dxdv);
+  (void)inner;
+  fx[0] = hk_mul(m->b.a, fz), fu[0] = hk_mul(m->b.a, fv);
+  yx[0] = hk_madd(m->b.fs, m->b.c1, fz);
+  yu[0] = hk_madd(m->b.s2, m->b.c1, fv);
 }
 
 static double energy(const void *inst, const hk_real *x, const int32_t *d) {
@@ -71,10 +72,10 @@ static double xscale(const void *inst, int i) {
 
 #define HK_LUGRE_STEP_CLASS(NAME, X, U, Y, P)                                                          \
   {                                                                                                  \
-    .name = NAME, .section = "§5.3.4-5.3.5 (F6), exact bristle step", .header = "friction/lugre_step.h", \
+    .name = NAME, .section = "§5.3.4-5.3.5 (F6), step-fitted bristle rate", .header = "friction/lugre_step.h", \
     .cname = "lugre_step", .nx = 1, .nu = 1, .ny = 1, .np = 6, .nd = 0, .x = X, .u = U, .y = Y, .p = P,  \
     .feedthrough = feed, .size = sizeof(hk_lugre_step), .init = init, .outputs = outputs,              \
-    .derivs = derivs, .partials = partials, .update = update, .energy = energy, .xscale = xscale,     \
+    .derivs = derivs, .partials = partials, .energy = energy, .xscale = xscale,                       \
     .set_step = set_step,                                                                            \
   }
 

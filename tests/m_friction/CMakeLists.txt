@@ -7,3 +7,4 @@ hk_add_test(test_fric_lugre SOURCES test_fric_lugre.c BUILDS double float fixed 
 hk_add_test(test_fric_karnopp SOURCES test_fric_karnopp.c BUILDS double float fixed LIBS fric_testutil)
 hk_add_test(test_fric_ep SOURCES test_fric_ep.c BUILDS double float fixed LIBS fric_testutil)
 hk_add_eigen_test(test_fric_eig SOURCES test_fric_eig.cpp)
+hk_add_test(test_fric_lugre_step SOURCES test_fric_lugre_step.c BUILDS double float fixed LIBS fric_testutil)

@@ -90,7 +90,7 @@ double fric_energy_residual(const hk_mt_scenario *sc, fric_pd_fn pd, void *ctx, 
     sc->input(hk_sys_time(s), &u, sc->ctx);
     hk_real ur = hk_from_double(u);
     hk_sys_set_input(s, 0, ur);
-    if (hk_sys_step1(s) != HK_OK) fail_msg("step1 refused");
+    if (hk_sys_step1(s) != HK_OK) fail_msg("%s", "step1 refused");
     double p[2];
     for (int e = 0; e < 2; e++) {
       if (e == 1 && hk_sys_step2(s) != HK_OK) fail_msg("%s: step %d refused: %s", c->name, k, s->msg.text);
