@@ -7,23 +7,27 @@
  *   load.theta -> encoder (4096 counts/rev, speed over 1 ms);  motor.i_a -> noise (0.01 A, seed 1)
  *
  * Parameters (SI): motor R_a = 1, L_a = 1e-3, K = 0.05, J_m = 1e-4 (ANCHORS.md's servo4 motor);
- * gear n = 0.1; shaft K_s = 50 N m/rad, D_s = 0.01; load J_L = 1e-2 (n^2 J_L = J_m), B_L = 1e-3;
+ * gear n = 0.1; shaft K_s = 50 N m/rad, D_s = 0.05 (zeta 0.05 on the 100 rad/s shaft mode); load J_L = 1e-2 (n^2 J_L = J_m), B_L = 1e-3;
  * LuGre on the load (ANCHORS.md's servo5 kind of contact, scaled to the geared load):
  * sigma_0 = 1e3 N m/rad, sigma_1 = 0.01, sigma_2 = 0.01 N m s/rad (passive: sigma_1 <=
  * sigma_2 F_c/(F_s - F_c) = 0.0167, (5.54)), F_c = 0.05, F_s = 0.08 N m, w_s = 0.05 rad/s.
  * At 12 V the load turns at about 23 rad/s.
  *
  * Default method RK4 at h = 1e-4 s, in every build, and why: the LuGre bristle rate
- * sigma_0 |w|/g(w) is about 3e5 1/s at 23 rad/s (h lambda = 30), beyond every explicit method,
- * and in Q15.16 neither the bristle derivative (two terms of 1e5-1e6 that cancel) nor its
- * Jacobian fits, so Rosenbrock on lugre.h is no answer there either. The friction therefore
- * is friction/lugre_step.h: the bristle state advanced exactly over each step with the speed
- * frozen (unconditionally stable, |sigma_0 z| <= F_s by construction), which leaves the plant
- * with modes RK4 resolves at 1e-4: the electrical pole R_a/L_a = 1e3 1/s (h lambda = 0.1), the
- * shaft at about 100 rad/s, the pre-sliding ring sqrt(sigma_0/J_L) = 316 rad/s. The splitting
- * costs first order in h in the bristle coupling; tests/plants/test_plants.c measures it
- * against the continuous LuGre (lugre.h) run with Rosenbrock at a fine step in double.
- * Rosenbrock2 works on this plant too (double and float; the bristle update is the same).
+ * sigma_0 |w|/g(w) is about 4.6e5 1/s at 23 rad/s (h lambda = 46), beyond every explicit
+ * method's region (RK4: 2.79), and in Q15.16 the continuous bristle derivative is a difference
+ * of terms of up to 2.8e5 per-unit/s that fits only while z tracks its steady value. The
+ * friction therefore is friction/lugre_step.h: the bristle rate fitted to the step, which is
+ * stable for any speed and parameters (one Euler step is the exact solution with the speed
+ * frozen; |sigma_0 z| <= F_s kept), and leaves the plant with modes RK4 resolves at 1e-4: the
+ * electrical pole R_a/L_a = 1e3 1/s (h lambda = 0.1), the shaft at about 100 rad/s, the
+ * pre-sliding ring sqrt(sigma_0/J_L) = 316 rad/s. Measured (tests/plants/test_plants.c): over
+ * start, reversal and rest the load speed stays within 6.7e-4 of full scale of the continuous
+ * LuGre run with Rosenbrock at h = 1e-5. For the record, the continuous model with RK4 at 1e-4
+ * also survives on this plant (double and fixed), but only because Armstrong's g is constant
+ * beyond 6 w_s, so the relaxation lands exactly on its fixed point and stays there; any
+ * perturbation at speed would grow by |R(-46)| ~ 1.7e5 a step. Rosenbrock2 works on the plant
+ * too (double and float).
  */
 #include "friction/lugre_step.h"
 #include "mechanics/elastic_shaft.h"
@@ -37,7 +41,7 @@
 /** The servo's nominal parameters (SI), in each model's table order. */
 const double hk_servo_p_motor[6] = {1.0, 1e-3, 0.05, 1e-4, 0.0, 12.0};
 const double hk_servo_p_gear[1] = {0.1};
-const double hk_servo_p_shaft[2] = {50.0, 0.01};
+const double hk_servo_p_shaft[2] = {50.0, 0.05};
 const double hk_servo_p_load[2] = {1e-2, 1e-3};
 const double hk_servo_p_fric[6] = {1e3, 0.01, 0.01, 0.05, 0.08, 0.05};
 static const double p_enc[3] = {4096, 16, 1e-3};
