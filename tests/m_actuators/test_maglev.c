@@ -127,7 +127,7 @@ static void test_energy(void **state) {
   double r[2];
   for (int j = 0; j < 2; j++) {
     hk_mt_scenario sc = {.cls = &hk_maglev_class, .p = p, .input = pd_in, .ctx = &l, .method = HK_HEUN,
-                         .h = 2e-4 / (1 << j), .nsteps = HK_N(2500) << j};
+                         .h = 2e-4 / (1 << j), .nsteps = (2500) << j};
     r[j] = bl_energy_residual(&sc, coil_power, &l.c);
   }
   double wb = l.c.m * l.c.g * l.c.zb; /* the energy scale: L(z_d) i_d^2/2 = m g (z_d + z_0) */
@@ -158,7 +158,7 @@ static void test_stops(void **state) {
   params_of(&c, p);
   volts vv = {0.15, 0.35, 12.0};
   hk_mt_scenario sc = {.cls = &hk_maglev_class, .p = p, .input = step_in, .ctx = &vv, .method = HK_RK4,
-                       .h = 1e-4, .nsteps = HK_N(5000)};
+                       .h = 1e-4, .nsteps = (5000)};
   bl_sample s;
   bl_begin(&sc, &s);
   int floor_steps = 0, magnet_steps = 0, left_magnet = 0;

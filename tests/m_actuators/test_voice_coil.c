@@ -81,7 +81,7 @@ static void test_frequency_response(void **state) {
   double amp = VKE * ua / sqrt(re * re + im * im);
   wave w = {0, ua, f, 0, 1};
   hk_mt_scenario sc = {.cls = &hk_voice_coil_class, .input = wave_in, .ctx = &w, .method = HK_RK4, .h = 2.5e-5,
-                       .nsteps = HK_N(8000) * 2};
+                       .nsteps = (8000) * 2};
   bl_sample s;
   bl_begin(&sc, &s);
   double peak = 0;
@@ -108,7 +108,7 @@ static void test_energy(void **state) {
   double r[2];
   for (int j = 0; j < 2; j++) {
     hk_mt_scenario sc = {.cls = &hk_voice_coil_class, .input = wave_in, .ctx = &w, .method = HK_HEUN,
-                         .h = 2e-5 / (1 << j), .nsteps = HK_N(2500) << j};
+                         .h = 2e-5 / (1 << j), .nsteps = (2500) << j};
     r[j] = bl_energy_residual(&sc, vc_power, NULL);
   }
   /* the energy scale: k x_b^2/2 = 0.034 J (x_b = 5.83 mm, the static deflection at U_r) */

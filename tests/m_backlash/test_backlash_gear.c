@@ -65,7 +65,7 @@ static void test_contact_frequency(void **state) {
   consts c = {t0, t0 / NG};
   const double x0[] = {0, 0, phi_eq + 1e-3, 0};
   hk_mt_scenario sc = {.cls = &hk_backlash_gear_class, .x0 = x0, .input = const_in, .ctx = &c,
-                       .method = HK_RK4, .h = 2e-5, .nsteps = HK_N(3000)};
+                       .method = HK_RK4, .h = 2e-5, .nsteps = (3000)};
   bl_sample s;
   bl_begin(&sc, &s);
   double prev = s.x[2] - phi_eq, first = -1, last = -1, tmin = 1e9;
@@ -107,13 +107,13 @@ static double rattle_drift(double h, int n) {
     inside = in;
   }
   printf("E10 rattle h = %g: %d impacts, max |E - E0|/E0 = %.3g\n", h, impacts, worst);
-  assert_true(impacts >= HK_N(20) / 2);
+  assert_true(impacts >= (20) / 2);
   return worst;
 }
 
 static void test_energy_impacts(void **state) {
   (void)state;
-  double e1 = rattle_drift(4e-5, HK_N(5000)), e2 = rattle_drift(2e-5, HK_N(10000));
+  double e1 = rattle_drift(4e-5, (5000)), e2 = rattle_drift(2e-5, (10000));
   /* w_g h = 0.044: 1.8e-4 of E0 after 26 impacts in double (the kinks, not RK4's O(h^4)) */
   assert_true(e1 < HK_TOL(5e-4, 5e-4, 3e-3));
 #if HK_SCALAR == HK_SCALAR_DOUBLE
@@ -147,7 +147,7 @@ static void test_energy_balance(void **state) {
   for (int j = 0; j < 2; j++) {
     double h = 2e-5 / (1 << j);
     hk_mt_scenario sc = {.cls = &hk_backlash_gear_class, .p = p, .x0 = x0, .input = varying_in,
-                         .method = HK_HEUN, .h = h, .nsteps = HK_N(2500) << j};
+                         .method = HK_HEUN, .h = h, .nsteps = (2500) << j};
     r[j] = bl_energy_residual(&sc, gear_power, NULL);
   }
   printf("E10 energy balance residual %.3g J (h), %.3g J (h/2), ratio %.3g\n", r[0], r[1], r[0] / r[1]);

@@ -37,7 +37,7 @@ static void wobble(double t, double *u, void *ctx) { (void)ctx, u[0] = 0.8 + 0.4
 
 static void test_rate_independent(void **state) {
   (void)state;
-  hk_mt_scenario sc = {.cls = &hk_dahl_class, .input = wobble, .method = HK_RK4, .h = 1e-3, .nsteps = HK_N(20000)};
+  hk_mt_scenario sc = {.cls = &hk_dahl_class, .input = wobble, .method = HK_RK4, .h = 1e-3, .nsteps = (20000)};
   hk_mt_setup(&sc);
   double x = 0, worst = 0;
   for (int k = 0; k < sc.nsteps; k++) {
@@ -95,7 +95,7 @@ static void test_energy(void **state) {
   for (int i = 0; i < 2; i++) {
     double h = 2e-3 / (1 << i);
     hk_mt_scenario sc = {.cls = &hk_dahl_class, .input = randv, .method = HK_HEUN, .h = h,
-                         .nsteps = (int)(HK_N(2000) * (1 << i))};
+                         .nsteps = (int)((2000) * (1 << i))};
     r[i] = fric_energy_residual(&sc, dahl_pd, NULL, &w);
     /* passivity: the supplied work never falls below -V(0) = 0 */
     assert_true(w >= -1e-9);

@@ -33,7 +33,7 @@ static double plastic_drift(const hk_model_class *cls, const double *p, double *
     fail_msg("system: %s", s.msg.text);
   double zs = hk_model_xscale(cls, s.m[1].data, 0);
   *xmax = 0;
-  for (int k = 0; k < HK_N(25000); k++) { /* 2.5 s: five cycles */
+  for (int k = 0; k < (25000); k++) { /* 2.5 s: five cycles */
     hk_sys_set_input(&s, 0, hk_from_double(fa(hk_sys_time(&s))));
     if (hk_sys_step(&s) != HK_OK) fail_msg("step %d: %s", k, s.msg.text);
     *xmax = fmax(*xmax, fabs(hk_to_double(hk_sys_state(&s, 1))));

@@ -38,7 +38,7 @@ static void test_stuck(void **state) {
     for (int sg = -1; sg <= 1; sg += 2) {
       fa_const = sg * (c ? 0.59 : 1.49);
       force = fa_of;
-      hk_mt_scenario sc = {.cls = cls[c], .method = HK_RK4, .h = 1e-3, .nsteps = HK_N(5000)};
+      hk_mt_scenario sc = {.cls = cls[c], .method = HK_RK4, .h = 1e-3, .nsteps = (5000)};
       hk_mt_setup(&sc);
       for (int k = 0; k < sc.nsteps; k++) {
         double ff = step(&hk_mt_sys);
@@ -101,7 +101,7 @@ static double sine(double t) { return 1.45 * sin(2 * 3.141592653589793 * 5 * t);
 static void test_no_drift(void **state) {
   (void)state;
   force = sine;
-  hk_mt_scenario sc = {.cls = &hk_karnopp_class, .p = P, .method = HK_RK4, .h = 1e-3, .nsteps = HK_N(2000)};
+  hk_mt_scenario sc = {.cls = &hk_karnopp_class, .p = P, .method = HK_RK4, .h = 1e-3, .nsteps = (2000)};
   hk_mt_setup(&sc);
   for (int k = 0; k < sc.nsteps; k++) {
     step(&hk_mt_sys);
@@ -116,7 +116,7 @@ static double randf(double t) { return fric_rand_signal(3, t, 0.05, 3.0); }
 static void test_dissipation(void **state) {
   (void)state;
   force = randf;
-  hk_mt_scenario sc = {.cls = &hk_karnopp_class, .p = P, .method = HK_RK4, .h = 1e-4, .nsteps = HK_N(50000)};
+  hk_mt_scenario sc = {.cls = &hk_karnopp_class, .p = P, .method = HK_RK4, .h = 1e-4, .nsteps = (50000)};
   hk_mt_setup(&sc);
   hk_system *s = &hk_mt_sys;
   double wf = 0, wa = 0, e0 = hk_sys_energy(s), minwf = 0;
