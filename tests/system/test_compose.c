@@ -6,7 +6,9 @@
 
 #include "hk_test.h"
 #include "hk_plant.h"
+#include "hkgen_induction_drive.h"
 #include "hkgen_msd.h"
+#include "hkgen_servo.h"
 #include "hkgen_servo4.h"
 #include "plants/plants.h"
 #include "plants/servo4.h"
@@ -52,6 +54,10 @@ static void compare(const hk_plant *p, void *c, int32_t *cd, hk_ode ode, step_fn
 
 static void servo4_rk4(void *c, hk_integrator *i, hk_acc *X, hk_real *x) { hkgen_servo4_rk4(c, i, X, x); }
 static void servo4_upd(void *c, hk_integrator *i, hk_acc *X, hk_real *x) { hkgen_servo4_update(c, i, X, x); }
+static void servo_rk4(void *c, hk_integrator *i, hk_acc *X, hk_real *x) { hkgen_servo_rk4(c, i, X, x); }
+static void servo_upd(void *c, hk_integrator *i, hk_acc *X, hk_real *x) { hkgen_servo_update(c, i, X, x); }
+static void drive_rk4(void *c, hk_integrator *i, hk_acc *X, hk_real *x) { hkgen_induction_drive_rk4(c, i, X, x); }
+static void drive_upd(void *c, hk_integrator *i, hk_acc *X, hk_real *x) { hkgen_induction_drive_update(c, i, X, x); }
 static void msd_rk4(void *c, hk_integrator *i, hk_acc *X, hk_real *x) { hkgen_msd_rk4(c, i, X, x); }
 static void msd_upd(void *c, hk_integrator *i, hk_acc *X, hk_real *x) { hkgen_msd_update(c, i, X, x); }
 
@@ -71,6 +77,25 @@ static void test_msd_same_bits(void **state) {
   assert_int_equal(hk_plant_setup(&hk_plant_msd, &sys, HK_RK4, 1e-3, NULL, HK_GUARD_STOP), HK_OK);
   hkgen_msd_from_system(&c, &sys);
   compare(&hk_plant_msd, &c, c.d, hkgen_msd_ode(&c), msd_rk4, msd_upd);
+}
+
+/* the servo calls its gear twice per evaluation (speed forward, torque back): the generated
+ * step follows the same output-by-output plan */
+static void test_servo_same_bits(void **state) {
+  (void)state;
+  static hkgen_servo c;
+  assert_int_equal(hk_plant_setup(&hk_plant_servo, &sys, HK_RK4, 1e-4, NULL, HK_GUARD_STOP), HK_OK);
+  hkgen_servo_from_system(&c, &sys);
+  hk_assert_close(hk_to_double(c.sig[hkgen_servo_IN_u_a]), 12.0, 0);
+  compare(&hk_plant_servo, &c, c.d, hkgen_servo_ode(&c), servo_rk4, servo_upd);
+}
+
+static void test_induction_drive_same_bits(void **state) {
+  (void)state;
+  static hkgen_induction_drive c;
+  assert_int_equal(hk_plant_setup(&hk_plant_induction_drive, &sys, HK_RK4, 1e-4, NULL, HK_GUARD_STOP), HK_OK);
+  hkgen_induction_drive_from_system(&c, &sys);
+  compare(&hk_plant_induction_drive, &c, c.d, hkgen_induction_drive_ode(&c), drive_rk4, drive_upd);
 }
 
 /* the generated servo4 and the hand-wired one in models/plants/servo4.h agree too */
@@ -101,6 +126,8 @@ int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_servo4_same_bits),
       cmocka_unit_test(test_msd_same_bits),
+      cmocka_unit_test(test_servo_same_bits),
+      cmocka_unit_test(test_induction_drive_same_bits),
       cmocka_unit_test(test_generated_equals_handwired),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
