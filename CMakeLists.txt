@@ -33,6 +33,7 @@ enable_testing()
 
 add_subdirectory(kernel)
 add_subdirectory(models)
+add_subdirectory(ports/posix) # the POSIX executive (returns at once on bare-metal targets)
 if(HK_BUILD_TOOLS)
   add_subdirectory(tools)
 endif()
