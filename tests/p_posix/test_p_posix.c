@@ -94,11 +94,28 @@ static void test_afap_same_bits(void **state) {
   assert_true(hk_to_double(hk_sys_get_output(&sys, hk_sys_find_output(&sys, "w_m"))) != 0.0);
   /* TET: one sample per period, ordered statistics */
   assert_int_equal(ex.tet.n, NPER);
+  const double tet_mean = hk_px_hist_mean(&ex.tet), tet_min = (double)ex.tet.min_ns, tet_max = (double)ex.tet.max_ns,
+               tet_p99 = (double)hk_px_hist_quantile(&ex.tet, 0.99);
   assert_true(ex.tet.min_ns <= hk_px_hist_quantile(&ex.tet, 0.99) && hk_px_hist_quantile(&ex.tet, 0.99) <= ex.tet.max_ns);
   assert_true((double)ex.tet.min_ns <= hk_px_hist_mean(&ex.tet) && hk_px_hist_mean(&ex.tet) <= (double)ex.tet.max_ns);
+  /* free-running with a command mailbox: the newest command waiting applies */
+  static hk_px_mbox mbf;
+  hk_px_mbox_init(&mbf);
+  hk_px_msg m;
+  memset(&m, 0, sizeof m);
+  m.n = 1;
+  for (int i = 1; i <= 3; i++) {
+    m.v[0] = (double)i;
+    assert_int_equal(hk_px_mbox_push(&mbf, &m), 1);
+  }
+  ex.cfg.io = NULL;
+  ex.cfg.cmd = &mbf;
+  ex.cfg.periods = NPER + 1;
+  assert_int_equal(hk_px_run(&ex), HK_OK);
+  assert_int_equal(hk_px_mbox_count(&mbf), 0);
+  hk_assert_close(hk_to_double(hk_sys_signal(&sys, sys.ext_in_sig[0])) * sys.sig_scale[sys.ext_in_sig[0]], 3.0, 0);
   printf("afap servo: %d periods of 10 RK4 steps, TET min %.1f mean %.1f p99 %.1f max %.1f us (printed, not asserted)\n",
-         NPER, (double)ex.tet.min_ns / 1e3, hk_px_hist_mean(&ex.tet) / 1e3,
-         (double)hk_px_hist_quantile(&ex.tet, 0.99) / 1e3, (double)ex.tet.max_ns / 1e3);
+         NPER, tet_min / 1e3, tet_mean / 1e3, tet_p99 / 1e3, tet_max / 1e3);
 }
 
 static hk_real rec2[NPER][NOUT];
