@@ -578,6 +578,14 @@ static void swap_params(hk_system *s) {
   s->stage_model = -1;
 }
 
+hk_status hk_sys_set_param(hk_system *s, int p, double value) {
+  hk_status st = hk_sys_param_request(s, p, value);
+  if (st != HK_OK) return st;
+  swap_params(s);
+  hk_sys_reset(s);
+  return HK_OK;
+}
+
 hk_status hk_sys_step1(hk_system *s) {
   if (!s->ready) return HK_ESTATE;
   if (s->st.fault != HK_OK) return HK_EFAULT;

@@ -213,6 +213,11 @@ void hk_sys_restore(hk_system *s, const hk_sys_snap *snap);
  *  swapped in at the next step boundary. HK_EBUSY while an earlier request is pending. */
 hk_status hk_sys_param_request(hk_system *s, int p, double value);
 
+/** Set parameter p (SI) at once, off the real-time path (before the first step, or between
+ *  test cases): validated and re-derived as hk_sys_param_request does, swapped in, and the
+ *  system reset to its initial state (initial states are not re-derived). */
+hk_status hk_sys_set_param(hk_system *s, int p, double value);
+
 /** Sum of the models' stored energies in joules (diagnostics; NaN if none declares one). */
 double hk_sys_energy(const hk_system *s);
 

@@ -98,6 +98,25 @@ static void test_gear_port_order(void **state) {
   for (int i = 0; i < 100; i++) assert_int_equal(hk_sys_step(&sys), HK_OK);
 }
 
+/* hk_sys_set_param: the new value is in force from the start (msd with k = 9: x = cos 3t
+ * from x = 1 with c = 0), a bad value is refused naming the parameter and changes nothing */
+static void test_set_param(void **state) {
+  (void)state;
+  hk_sys_clear(&sys);
+  const double pm[3] = {1.0, 4.0, 0.0};
+  assert_int_equal(hk_sys_add(&sys, &hk_msd_class, "mass", &msd, sizeof msd, pm), HK_OK);
+  assert_int_equal(hk_sys_constant(&sys, "mass.F", 0.0), HK_OK);
+  assert_int_equal(hk_sys_set_initial(&sys, "mass.x", 1.0), HK_OK);
+  assert_int_equal(hk_sys_finalize(&sys, HK_RK4, 1e-3, 0, NULL, HK_GUARD_STOP), HK_OK);
+  int pk = hk_sys_find_param(&sys, "mass.k");
+  assert_true(pk >= 0);
+  assert_int_equal(hk_sys_set_param(&sys, pk, 9.0), HK_OK);
+  assert_int_not_equal(hk_sys_set_param(&sys, pk, -1.0), HK_OK);
+  expect_msg("k");
+  for (int i = 0; i < 1000; i++) assert_int_equal(hk_sys_step(&sys), HK_OK);
+  hk_assert_close(hk_to_double(hk_sys_state(&sys, 0)), cos(3.0), HK_TOL(1e-10, 1e-5, 2e-4));
+}
+
 /* a chain declared out of order is evaluated in the right order: the oracle is the product of
  * the gains applied to the input, and msd's acceleration F/m with m = 1 */
 static void test_chain_out_of_order(void **state) {
@@ -332,6 +351,7 @@ int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_algebraic_loop_named),   cmocka_unit_test(test_self_loop_named),
       cmocka_unit_test(test_gear_port_order),
+      cmocka_unit_test(test_set_param),
       cmocka_unit_test(test_chain_out_of_order),     cmocka_unit_test(test_bad_parameters_named),
       cmocka_unit_test(test_coefficient_range_named), cmocka_unit_test(test_scale_and_connection_errors),
       cmocka_unit_test(test_method_checks),          cmocka_unit_test(test_guard_policies),

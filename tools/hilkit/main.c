@@ -51,6 +51,8 @@ static void usage(FILE *f) {
           "  --t S        duration in seconds (default: the plant's)\n"
           "  --every N    write every N-th step (default 1)\n"
           "  --out FILE   CSV file (default: standard output)\n"
+          "  --set M.P=V  set parameter P of model M to V (SI) before the run; repeatable\n"
+          "               (hilkit describe PLANT lists the parameters, ranges and values)\n"
           "\n"
           "scalar build: %s\n",
           HK_SCALAR_NAME);
@@ -254,6 +256,10 @@ static int cmd_run(int argc, char **argv) {
   hk_method m = p->method;
   double h = p->h, t_end = p->t_end, every_d = 1;
   const char *out = NULL;
+  enum { MAX_SET = 32 };
+  const char *set_name[MAX_SET];
+  double set_val[MAX_SET];
+  int nset = 0;
   for (int i = 1; i < argc; i++) {
     const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
     if (!v) {
@@ -285,6 +291,13 @@ static int cmd_run(int argc, char **argv) {
       }
     } else if (!strcmp(a, "--out")) {
       out = v;
+    } else if (!strcmp(a, "--set")) {
+      const char *eq = strchr(v, '=');
+      if (!eq || eq == v || nset == MAX_SET || parse_double(eq + 1, &set_val[nset])) {
+        fprintf(stderr, "hilkit run: --set %s: expected MODEL.PARAM=VALUE (SI units; at most %d)\n", v, MAX_SET);
+        return 2;
+      }
+      set_name[nset++] = v;
     } else {
       fprintf(stderr, "hilkit run: unknown option %s (see hilkit --help)\n", a);
       return 2;
@@ -294,6 +307,24 @@ static int cmd_run(int argc, char **argv) {
   if (st != HK_OK) {
     fprintf(stderr, "hilkit run: %s: %s\n", hk_status_name(st), sys.msg.text);
     return 1;
+  }
+  for (int k = 0; k < nset; k++) {
+    char name[HK_MAX_NAME];
+    size_t len = (size_t)(strchr(set_name[k], '=') - set_name[k]);
+    if (len >= sizeof name) len = sizeof name - 1;
+    memcpy(name, set_name[k], len);
+    name[len] = 0;
+    int pi = hk_sys_find_param(&sys, name);
+    if (pi < 0) {
+      fprintf(stderr, "hilkit run: --set %s: %s has no parameter %s (hilkit describe %s lists them)\n", set_name[k],
+              p->name, name, p->name);
+      return 2;
+    }
+    st = hk_sys_set_param(&sys, pi, set_val[k]);
+    if (st != HK_OK) {
+      fprintf(stderr, "hilkit run: --set %s: %s\n", set_name[k], sys.msg.text);
+      return 2;
+    }
   }
   FILE *f = out ? fopen(out, "w") : stdout;
   if (!f) {
