@@ -60,3 +60,11 @@ if(HK_SANITIZE)
   target_compile_options(hk_lcm_types PRIVATE -fsanitize=address,undefined -fno-sanitize-recover=all
     -fno-omit-frame-pointer)
 endif()
+
+# the port: the I/O thread between liblcm and the real-time thread (hk_lcm_port.h), and the
+# real-time side's staleness watchdog; liblcm is called on the I/O thread only
+find_package(Threads REQUIRED)
+add_library(hk_lcm_port STATIC hk_lcm_port.c)
+target_include_directories(hk_lcm_port PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hk_lcm_port PUBLIC hk_lcm_types hk_posix hk_kernel hk_options
+  Threads::Threads m)
