@@ -9,6 +9,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "hilkit_param_ack_t.h"
 #include "hilkit_param_request_t.h"
 
 /* index of a counter of hk_lcm_port_counts in p->c */
@@ -99,32 +100,62 @@ static void on_command(const lcm_recv_buf_t *rb, const char *ch, void *u) {
     cinc(p, CI(dropped));
 }
 
+/* answer a parameter request the I/O thread refuses (the real-time side acks the others) */
+static void ack(hk_lcm_port *p, int64_t id, int32_t status, const char *name) {
+  static const char *what[] = {"", "unknown parameter", "value is NaN or Inf",
+                               "no parameter resolver in this plant",
+                               "parameter mailbox full, retry", "malformed request"};
+  snprintf(p->ack_text, sizeof p->ack_text, "%s%s%.64s%s", what[status], name ? " '" : "",
+           name ? name : "", name ? "'" : "");
+  hilkit_param_ack_t a = {.request_id = id, .status = status, .applied_step = -1,
+                          .message = p->ack_text};
+  int n = hilkit_param_ack_t_encode(p->buf_ack, 0, (int)sizeof p->buf_ack, &a);
+  int rc = n < 0 ? -1 : lcm_publish(p->lcm, p->ch_ack, p->buf_ack, (unsigned)n);
+  cinc(p, rc == 0 ? CI(tx_ack) : CI(tx_fail));
+}
+
 static void on_param(const lcm_recv_buf_t *rb, const char *ch, void *u) {
   (void)ch;
   hk_lcm_port *p = (hk_lcm_port *)u;
   cinc(p, CI(rx_param));
-  if (rb->data_size > (uint32_t)HK_LCM_PARAM_REQUEST_MAX) {
-    cinc(p, CI(param_bad));
-    return;
-  }
+  const uint8_t *b = (const uint8_t *)rb->data;
+  /* the request id of a malformed request, when it is there and the type is right */
+  int64_t id = rb->data_size >= 16 && be64(b) == (uint64_t)__hilkit_param_request_t_get_hash()
+                   ? (int64_t)be64(b + 8)
+                   : -1;
   hilkit_param_request_t m;
   memset(&m, 0, sizeof m);
-  if (hk_lcm_decode_param_request(rb->data, (int)rb->data_size, &m) < 0) {
+  if (rb->data_size > (uint32_t)HK_LCM_PARAM_REQUEST_MAX ||
+      hk_lcm_decode_param_request(rb->data, (int)rb->data_size, &m) < 0) {
     cinc(p, CI(param_bad));
+    ack(p, id, HILKIT_PARAM_ACK_T_MALFORMED, NULL);
     return;
   }
-  int idx = p->cfg.resolve ? p->cfg.resolve(p->cfg.ctx, m.name) : -1;
-  int ok = 0;
-  if (idx >= 0 && p->cfg.param && m.request_id >= 0) {
+  int32_t refuse = HILKIT_PARAM_ACK_T_OK;
+  int idx = -1;
+  if (!p->cfg.resolve || !p->cfg.param)
+    refuse = HILKIT_PARAM_ACK_T_REFUSED;
+  else if ((idx = p->cfg.resolve(p->cfg.ctx, m.name)) < 0)
+    refuse = HILKIT_PARAM_ACK_T_UNKNOWN_NAME;
+  else if (!isfinite(m.value))
+    refuse = HILKIT_PARAM_ACK_T_OUT_OF_RANGE;
+  else if (m.request_id < 0)
+    refuse = HILKIT_PARAM_ACK_T_MALFORMED;
+  else {
     hk_px_msg *q = &p->tx;
     q->step = (uint64_t)m.request_id;
     q->n = 1;
     q->flags = (uint32_t)idx;
     q->v[0] = m.value;
-    ok = hk_px_mbox_push(p->cfg.param, q);
+    if (!hk_px_mbox_push(p->cfg.param, q)) refuse = HILKIT_PARAM_ACK_T_BUSY;
+  }
+  if (refuse == HILKIT_PARAM_ACK_T_OK) {
+    cinc(p, CI(param_ok));
+  } else {
+    cinc(p, CI(param_bad));
+    ack(p, m.request_id, refuse, m.name);
   }
   hilkit_param_request_t_decode_cleanup(&m);
-  cinc(p, ok ? CI(param_ok) : CI(param_bad));
 }
 
 /* ---- publish ---- */
@@ -198,6 +229,10 @@ static int prefix_ok(const char *s) {
 }
 
 hk_status hk_lcm_port_start(hk_lcm_port *p, const hk_lcm_port_config *cfg) {
+  if (p->running) {
+    hk_msgf(&p->msg, "LCM port: already running (hk_lcm_port_stop first)");
+    return HK_ESTATE;
+  }
   memset(p, 0, sizeof *p);
   p->cfg = *cfg;
   hk_lcm_port_config *c = &p->cfg;
@@ -227,6 +262,7 @@ hk_status hk_lcm_port_start(hk_lcm_port *p, const hk_lcm_port_config *cfg) {
   snprintf(p->ch_param, sizeof p->ch_param, "%sPARAM", c->prefix);
   snprintf(p->ch_out, sizeof p->ch_out, "%sOUTPUTS", c->prefix);
   snprintf(p->ch_status, sizeof p->ch_status, "%sSTATUS", c->prefix);
+  snprintf(p->ch_ack, sizeof p->ch_ack, "%sPARAM_ACK", c->prefix);
   p->lcm = lcm_create(c->url);
   if (!p->lcm) {
     if (strncmp(c->url, "udpm://", 7) == 0)

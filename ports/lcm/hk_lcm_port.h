@@ -8,7 +8,10 @@
  * outside an input's [min, max]) and pushes good ones into an SPSC hk_px_mbox (cmd) that the
  * real-time thread pops. The other way it pops step-tagged outputs and status messages that the
  * real-time thread pushed into a second hk_px_mbox (out), encodes them into static buffers and
- * publishes them on <prefix>OUTPUTS / <prefix>STATUS. The port object holds all its storage;
+ * publishes them on <prefix>OUTPUTS / <prefix>STATUS. A parameter request (<prefix>PARAM) is
+ * resolved to an index on the I/O thread (cfg.resolve) and pushed into cfg.param for the
+ * real-time side to swap in at a step boundary; a request refused here (malformed, unknown
+ * name, NaN/Inf value, no resolver, param full) is answered at once on <prefix>PARAM_ACK. The port object holds all its storage;
  * after hk_lcm_port_start nothing of ours allocates (liblcm itself does, on the I/O thread).
  *
  * The real-time side never blocks: hk_px_mbox_push / _pop only. The I/O thread polls out every
@@ -86,6 +89,7 @@ typedef struct hk_lcm_port_counts {
   uint64_t param_bad;     /**< malformed, unknown name, no resolver, or param full */
   uint64_t tx_outputs;    /**< outputs_t published */
   uint64_t tx_status;     /**< status_t published */
+  uint64_t tx_ack;        /**< param_ack_t refusals published */
   uint64_t tx_fail;       /**< lcm_publish returned an error */
   uint64_t loops;         /**< I/O loop iterations */
 } hk_lcm_port_counts;
@@ -97,7 +101,7 @@ typedef void (*hk_lcm_port_fn)(void *ctx, lcm_t *lcm);
 typedef struct hk_lcm_port {
   hk_lcm_port_config cfg;
   char ch_cmd[HK_LCM_CHAN_LEN], ch_param[HK_LCM_CHAN_LEN];
-  char ch_out[HK_LCM_CHAN_LEN], ch_status[HK_LCM_CHAN_LEN];
+  char ch_out[HK_LCM_CHAN_LEN], ch_status[HK_LCM_CHAN_LEN], ch_ack[HK_LCM_CHAN_LEN];
   lcm_t *lcm;
   pthread_t thread;
   int running;
@@ -114,14 +118,17 @@ typedef struct hk_lcm_port {
   hilkit_status_t tx_st;
   uint8_t buf_out[HK_LCM_OUTPUTS_SIZE];
   uint8_t buf_st[HK_LCM_STATUS_SIZE];
+  char ack_text[HK_MSG_LEN];
+  uint8_t buf_ack[8 + 8 + 4 + 8 + 4 + HK_MSG_LEN];
   hk_msg msg; /**< the last refusal, one line */
 } hk_lcm_port;
 
 /** Defaults: HK_LCM_DEFAULT_URL, prefix "HK_", n_in 1 with limits +-1e300, h 1e-3, 1 ms. */
 void hk_lcm_port_config_default(hk_lcm_port_config *c);
 
-/** Check cfg, create the lcm_t, subscribe, start the I/O thread. Refusals (bad config, lcm_create
- *  failing, e.g. for want of a multicast route) are explained in p->msg. */
+/** Check cfg, create the lcm_t, subscribe, start the I/O thread. p must be zero (static) or
+ *  stopped. Refusals (bad config, a port already running, lcm_create failing, e.g. for want of
+ *  a multicast route) are explained in p->msg. */
 hk_status hk_lcm_port_start(hk_lcm_port *p, const hk_lcm_port_config *cfg);
 /** Stop the I/O thread, join it, destroy the lcm_t. Safe on a port that never started. */
 void hk_lcm_port_stop(hk_lcm_port *p);

@@ -7,8 +7,9 @@
  * speed.
  * - good commands arrive in the cmd mailbox in order, with their step and values;
  * - truncated, wrong-fingerprint, bad-count, trailing-byte, negative-step, NaN, Inf and
- *   out-of-range commands land in their own counters and never reach the mailbox; a malformed
- *   parameter request is counted, a good one resolved and pushed;
+ *   out-of-range commands land in their own counters and never reach the mailbox; a good
+ *   parameter request is resolved and pushed, a truncated one, an unknown name and a NaN value
+ *   are counted and answered on PARAM_ACK with their request id and status;
  * - a flood of 10^4 mixed datagrams: every one counted exactly once, good ones either pushed or
  *   counted as dropped, the popped ones in order, the port still answering afterwards;
  * - outputs and a status pushed by the real-time side are published (decoded by a subscriber
@@ -25,6 +26,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "hilkit_param_ack_t.h"
 #include "hk_lcm_port.h"
 #include "hk_test.h"
 
@@ -209,30 +211,69 @@ static void test_bad_counted_never_delivered(void **state) {
   assert_int_equal(got[0].step, 7);
 }
 
-/* parameter requests: one good, one unknown, one truncated */
+/* parameter requests: a good one, the same truncated, an unknown name, a NaN value */
+typedef struct acks {
+  lcm_subscription_t *sub;
+  int failed;
+  _Atomic int n;
+  int64_t id[8];
+  int32_t status[8];
+  char text[8][80];
+} acks;
+static acks A;
+
+static void on_ack(const lcm_recv_buf_t *rb, const char *ch, void *u) {
+  (void)ch;
+  acks *a = (acks *)u;
+  hilkit_param_ack_t m;
+  memset(&m, 0, sizeof m);
+  int k = a->n;
+  if (k < 8 && hilkit_param_ack_t_decode(rb->data, 0, (int)rb->data_size, &m) > 0) {
+    a->id[k] = m.request_id;
+    a->status[k] = m.status;
+    snprintf(a->text[k], sizeof a->text[k], "%s", m.message);
+    hilkit_param_ack_t_decode_cleanup(&m);
+  }
+  a->n++;
+}
+
 static void param_fn(void *ctx, lcm_t *lcm) {
+  acks *a = (acks *)ctx;
+  a->sub = lcm_subscribe(lcm, "T_PARAM_ACK", on_ack, a);
   uint8_t b[HK_LCM_PARAM_REQUEST_MAX];
-  const char *names[2] = {"motor.R_a", "motor.nope"};
-  for (int i = 0; i < 2; i++) {
-    hilkit_param_request_t m = {.request_id = 40 + i, .name = (char *)names[i], .value = 1.25};
+  const char *names[3] = {"motor.R_a", "motor.nope", "motor.R_a"};
+  for (int i = 0; i < 3; i++) {
+    hilkit_param_request_t m = {.request_id = 40 + i, .name = (char *)names[i],
+                                .value = i == 2 ? (double)NAN : 1.25};
     int len = hilkit_param_request_t_encode(b, 0, (int)sizeof b, &m);
-    if (len <= 0) (*(int *)ctx)++;
-    if (lcm_publish(lcm, "T_PARAM", b, (unsigned)len) != 0) (*(int *)ctx)++;
-    if (i == 0 && lcm_publish(lcm, "T_PARAM", b, (unsigned)len - 3) != 0) (*(int *)ctx)++;
+    if (len <= 0) a->failed++;
+    if (lcm_publish(lcm, "T_PARAM", b, (unsigned)len) != 0) a->failed++;
+    if (i == 0 && lcm_publish(lcm, "T_PARAM", b, (unsigned)len - 3) != 0) a->failed++;
   }
 }
 
+static void unsub_ack_fn(void *ctx, lcm_t *lcm) { lcm_unsubscribe(lcm, ((acks *)ctx)->sub); }
+
 static void test_param_requests(void **state) {
   (void)state;
-  int failed = 0;
-  assert_int_equal(hk_lcm_port_call(&P, param_fn, &failed, WAIT_MS), HK_OK);
-  assert_int_equal(failed, 0);
-  hk_lcm_port_counts c;
-  for (int w = 0; w < WAIT_MS && (c = hk_lcm_port_get_counts(&P)).rx_param < 3; w++) sleep_ms(1);
-  c = hk_lcm_port_get_counts(&P);
-  assert_int_equal(c.rx_param, 3);
+  memset(&A, 0, sizeof A);
+  assert_int_equal(hk_lcm_port_call(&P, param_fn, &A, WAIT_MS), HK_OK);
+  assert_int_equal(A.failed, 0);
+  for (int w = 0; w < WAIT_MS && A.n < 3; w++) sleep_ms(1);
+  assert_int_equal(hk_lcm_port_call(&P, unsub_ack_fn, &A, WAIT_MS), HK_OK);
+  hk_lcm_port_counts c = hk_lcm_port_get_counts(&P);
+  assert_int_equal(c.rx_param, 4);
   assert_int_equal(c.param_ok, 1);
-  assert_int_equal(c.param_bad, 2);
+  assert_int_equal(c.param_bad, 3);
+  assert_int_equal(c.tx_ack, 3);
+  assert_int_equal(A.n, 3); /* the good one is the real-time side's to acknowledge */
+  assert_int_equal(A.id[0], 40);
+  assert_int_equal(A.status[0], HILKIT_PARAM_ACK_T_MALFORMED);
+  assert_int_equal(A.id[1], 41);
+  assert_int_equal(A.status[1], HILKIT_PARAM_ACK_T_UNKNOWN_NAME);
+  assert_non_null(strstr(A.text[1], "motor.nope"));
+  assert_int_equal(A.id[2], 42);
+  assert_int_equal(A.status[2], HILKIT_PARAM_ACK_T_OUT_OF_RANGE);
   hk_px_msg m;
   assert_int_equal(hk_px_mbox_pop(&PARAM, &m), 1);
   assert_int_equal(m.step, 40);
@@ -450,6 +491,7 @@ static void test_start_stop_20(void **state) {
   for (int i = 0; i < 20; i++) {
     hk_px_mbox_init(&CMD);
     assert_int_equal(hk_lcm_port_start(&P, &c), HK_OK);
+    assert_int_equal(hk_lcm_port_start(&P, &c), HK_ESTATE); /* already running: refused */
     int n = 0;
     assert_int_equal(hk_lcm_port_call(&P, nop_fn, &n, WAIT_MS), HK_OK);
     assert_int_equal(n, 1);
