@@ -45,8 +45,8 @@ static void partials(const void *inst, const hk_real *x, const int32_t *d, const
   const hk_lugre_step *m = inst;
   (void)d;
   hk_bristle_pt q = hk_bristle_at(&m->b, x[0], u[0]);
-  hk_real iz, iv, phi, dphi, xh;
-  hk_real inner = hk_lugre_step_inner(m, &q, &phi, &dphi, &xh);
+  hk_real iz, iv, dphi;
+  hk_real phi = hk_lugre_step_phi(hk_div(hk_mul(m->ah, hk_abs(q.vs)), q.g), &dphi);
   hk_bristle_dinner(&m->b, &q, HK_R(1), HK_R(0), HK_R(0), u[0], &iz, &iv);
   /* inner_f = phi(x) inner0 with x = ah |v*|/g* (independent of z*):
    * d/dz* = phi iz;  d/dv = phi iv + inner0 phi' dx/dv,  dx/dv = ah sgn v (inv_vs/g* - |v*| g*'/g*^2) */
@@ -54,7 +54,6 @@ static void partials(const void *inst, const hk_real *x, const int32_t *d, const
   hk_real dxdv = hk_mul(hk_mul(m->ah, hk_sign(u[0])),
                         hk_sub(hk_div(m->b.g.inv_vs, q.g), hk_mul(hk_div(hk_abs(q.vs), q.g), hk_div(q.dg, q.g))));
   hk_real fz = hk_mul(phi, iz), fv = hk_madd(hk_mul(phi, iv), hk_mul(inner0, dphi), dxdv);
-  (void)inner;
   fx[0] = hk_mul(m->b.a, fz), fu[0] = hk_mul(m->b.a, fv);
   yx[0] = hk_madd(m->b.fs, m->b.c1, fz);
   yu[0] = hk_madd(m->b.s2, m->b.c1, fv);

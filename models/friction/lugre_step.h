@@ -64,12 +64,10 @@ static inline hk_real hk_lugre_step_phi(hk_real x, hk_real *dphi) {
   return phi;
 }
 
-/** The fitted inner rate (dz/dt)/v_s = phi(lambda h) (v* - |v*| z* / g*), lambda h in *xh. */
-static inline hk_real hk_lugre_step_inner(const hk_lugre_step *p, const hk_bristle_pt *q, hk_real *phi,
-                                          hk_real *dphi, hk_real *xh) {
-  *xh = hk_div(hk_mul(p->ah, hk_abs(q->vs)), q->g);
-  *phi = hk_lugre_step_phi(*xh, dphi);
-  return hk_mul(*phi, hk_sub(q->vs, q->w));
+/** The fitted inner rate (dz/dt)/v_s = phi(lambda h) (v* - |v*| z* / g*), lambda h = a h |v*| / g*. */
+static inline hk_real hk_lugre_step_inner(const hk_lugre_step *p, const hk_bristle_pt *q) {
+  hk_real dphi, phi = hk_lugre_step_phi(hk_div(hk_mul(p->ah, hk_abs(q->vs)), q->g), &dphi);
+  return hk_mul(phi, hk_sub(q->vs, q->w));
 }
 
 /** Outputs, uniform signature (hilkit compose). u = (v). */
@@ -77,16 +75,14 @@ static inline void hk_lugre_step_y(const hk_lugre_step *p, const hk_real *x, con
                                    hk_real *y) {
   (void)d;
   hk_bristle_pt q = hk_bristle_at(&p->b, x[0], u[0]);
-  hk_real phi, dphi, xh;
-  y[0] = hk_bristle_force(&p->b, x[0], u[0], hk_lugre_step_inner(p, &q, &phi, &dphi, &xh));
+  y[0] = hk_bristle_force(&p->b, x[0], u[0], hk_lugre_step_inner(p, &q));
 }
 /** Derivatives, uniform signature: the fitted bristle rate. */
 static inline void hk_lugre_step_dx(const hk_lugre_step *p, const hk_real *x, const int32_t *d, const hk_real *u,
                                     hk_real *dx) {
   (void)d;
   hk_bristle_pt q = hk_bristle_at(&p->b, x[0], u[0]);
-  hk_real phi, dphi, xh;
-  dx[0] = hk_mul(p->b.a, hk_lugre_step_inner(p, &q, &phi, &dphi, &xh));
+  dx[0] = hk_mul(p->b.a, hk_lugre_step_inner(p, &q));
 }
 
 #endif

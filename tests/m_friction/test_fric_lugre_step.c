@@ -114,11 +114,10 @@ static void run_mass(const hk_model_class *fric, hk_method m, double h, double t
   }
 }
 
-#endif
 
+/* host double build only (registered there): the reference is lugre.h at h = 1e-6 */
 static void test_against_continuous(void **state) {
   (void)state;
-#if HK_SCALAR == HK_SCALAR_DOUBLE && !defined(HK_TEST_EMULATED)
   enum { NOUT = 50 };
   static double ref[NOUT], a[NOUT], b[NOUT];
   run_mass(&hk_lugre_class, HK_ROSENBROCK2, 1e-6, 0.5, ref, NOUT);
@@ -135,10 +134,8 @@ static void test_against_continuous(void **state) {
   assert_true(vmax > 0.05);      /* it slides */
   assert_true(eb < 0.01 * vmax); /* within 1 % of full scale at 1e-4 */
   assert_true(ea / eb > 1.6 && ea / eb < 2.6); /* first order */
-#else
-  skip();
-#endif
 }
+#endif
 
 static void test_partials(void **state) {
   (void)state;
@@ -183,7 +180,10 @@ static void test_params(void **state) {
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_exact_update), cmocka_unit_test(test_steady_state),
-      cmocka_unit_test(test_bound),        cmocka_unit_test(test_against_continuous),
+      cmocka_unit_test(test_bound),
+#if HK_SCALAR == HK_SCALAR_DOUBLE && !defined(HK_TEST_EMULATED)
+      cmocka_unit_test(test_against_continuous),
+#endif
       cmocka_unit_test(test_partials),     cmocka_unit_test(test_builds),
       cmocka_unit_test(test_params),
   };

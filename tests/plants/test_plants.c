@@ -117,9 +117,10 @@ static long run_servo(const hk_model_class *fric, hk_method m, double h, double 
 }
 #endif
 
+/* host double build only (registered there): the references are double runs */
+#if HK_SCALAR == HK_SCALAR_DOUBLE && !defined(HK_TEST_EMULATED)
 static void test_servo_against_continuous_lugre(void **state) {
   (void)state;
-#if HK_SCALAR == HK_SCALAR_DOUBLE && !defined(HK_TEST_EMULATED)
   enum { NOUT = 200 };
   static double ref[NOUT], a[NOUT], b[NOUT];
   run_servo(&hk_lugre_rot_class, HK_ROSENBROCK2, 1e-5, ref, NOUT, 1.0);
@@ -141,21 +142,8 @@ static void test_servo_against_continuous_lugre(void **state) {
   for (int i = 0; i < NOUT; i++) eb = isfinite(b[i]) ? fmax(eb, fabs(b[i] - ref[i])) : (double)INFINITY;
   printf("servo with continuous LuGre, RK4 at h = 1e-4: %ld of 10000 steps before the guard, max |dw_L| %.3g rad/s\n", k,
          eb);
-#elif HK_SCALAR == HK_SCALAR_FIXED
-  /* in Q15.16 the continuous model's bristle derivative a (v* - |v*| z* / g*) holds only while
-   * z* tracks z*_ss closely (a v* alone is 2.8e5 at speed): for the record */
-  hk_sys_clear(&sys);
-  assert_int_equal(hk_servo_build(&sys, &hk_lugre_rot_class), HK_OK);
-  assert_int_equal(hk_sys_finalize(&sys, HK_RK4, 1e-4, 0, NULL, HK_GUARD_HOLD), HK_OK);
-  hk_sys_set_input(&sys, hk_sys_find_input(&sys, "u_a"), HK_R(12));
-  hk_num_reset();
-  for (int k = 0; k < HK_N(5000); k++) (void)hk_sys_step(&sys);
-  printf("servo with continuous LuGre in Q15.16, RK4: %u saturations in %d steps (for the record)\n",
-         (unsigned)hk_num_counters.saturations, HK_N(5000));
-#else
-  skip();
-#endif
 }
+#endif
 
 /* free acceleration to the slip where the motor torque meets the Karnopp slip friction */
 static void test_induction_drive_balance(void **state) {
@@ -250,7 +238,9 @@ int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_every_plant_runs),
       cmocka_unit_test(test_servo_steady_state),
+#if HK_SCALAR == HK_SCALAR_DOUBLE && !defined(HK_TEST_EMULATED)
       cmocka_unit_test(test_servo_against_continuous_lugre),
+#endif
       cmocka_unit_test(test_induction_drive_balance),
       cmocka_unit_test(test_servo_builds),
       cmocka_unit_test(test_induction_drive_builds),
