@@ -68,3 +68,7 @@ add_library(hk_lcm_port STATIC hk_lcm_port.c)
 target_include_directories(hk_lcm_port PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hk_lcm_port PUBLIC hk_lcm_types hk_posix hk_kernel hk_options
   Threads::Threads m)
+
+# the event-log writer (hk_lcm_log) and the plant runner (hk_lcm_run), each in its own file
+include(${CMAKE_CURRENT_SOURCE_DIR}/log.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/run.cmake OPTIONAL)
