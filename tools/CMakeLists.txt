@@ -1,4 +1,4 @@
-foreach(d hilkit bench)
+foreach(d hilkit bench controllers)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${d}/CMakeLists.txt)
     add_subdirectory(${d})
   endif()
