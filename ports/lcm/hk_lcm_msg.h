@@ -13,6 +13,7 @@
 
 #include <stdint.h>
 
+#include "hilkit_channel_desc_t.h"
 #include "hilkit_command_t.h"
 #include "hilkit_outputs_t.h"
 #include "hilkit_param_request_t.h"
@@ -23,6 +24,8 @@
 #define HK_LCM_OUTPUTS_SIZE 281
 #define HK_LCM_COMMAND_SIZE 273
 #define HK_LCM_STATUS_SIZE 144
+/** Buffer for an encoded channel_desc_t (64 names and units of up to 63 bytes, and more). */
+#define HK_LCM_DESC_MAX 16384
 /** Largest param_request_t a receiver accepts (name of MAX_NAME bytes, NUL included). */
 #define HK_LCM_PARAM_REQUEST_MAX (8 + 8 + 4 + HILKIT_PARAM_REQUEST_T_MAX_NAME + 8)
 

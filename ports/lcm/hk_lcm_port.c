@@ -160,8 +160,45 @@ static void on_param(const lcm_recv_buf_t *rb, const char *ch, void *u) {
 
 /* ---- publish ---- */
 
+static int64_t mono_ns(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (int64_t)ts.tv_sec * 1000000000 + ts.tv_nsec;
+}
+
+static void publish_desc(hk_lcm_port *p) {
+  int n = hilkit_channel_desc_t_encode(p->buf_desc, 0, (int)sizeof p->buf_desc, p->cfg.desc);
+  int rc = n < 0 ? -1 : lcm_publish(p->lcm, p->ch_desc, p->buf_desc, (unsigned)n);
+  cinc(p, rc == 0 ? CI(tx_desc) : CI(tx_fail));
+}
+
+void hk_lcm_ack_pack(hk_px_msg *msg, int64_t id, int32_t status, int64_t applied_step,
+                     const char *text) {
+  msg->flags = HK_LCM_OUT_ACK;
+  msg->step = (uint64_t)id;
+  msg->n = 2;
+  msg->v[0] = (double)status;
+  msg->v[1] = (double)applied_step;
+  char *t = (char *)(void *)&msg->v[2];
+  size_t i = 0;
+  for (; text && text[i] && i + 1 < HK_LCM_ACK_TEXT; i++) t[i] = text[i];
+  t[i] = 0;
+}
+
 static void publish(hk_lcm_port *p, const hk_px_msg *q) {
   int rc;
+  if (q->flags == HK_LCM_OUT_ACK) {
+    const char *t = (const char *)(const void *)&q->v[2];
+    size_t k = 0;
+    for (; k + 1 < sizeof p->ack_text && k + 1 < HK_LCM_ACK_TEXT && t[k]; k++) p->ack_text[k] = t[k];
+    p->ack_text[k] = 0;
+    hilkit_param_ack_t a = {.request_id = (int64_t)q->step, .status = (int32_t)q->v[0],
+                            .applied_step = (int64_t)q->v[1], .message = p->ack_text};
+    int n = hilkit_param_ack_t_encode(p->buf_ack, 0, (int)sizeof p->buf_ack, &a);
+    rc = n < 0 ? -1 : lcm_publish(p->lcm, p->ch_ack, p->buf_ack, (unsigned)n);
+    cinc(p, rc == 0 ? CI(tx_ack) : CI(tx_fail));
+    return;
+  }
   if (q->flags == HK_LCM_OUT_STATUS) {
     hilkit_status_t *s = &p->tx_st;
     const double *v = q->v;
@@ -209,6 +246,10 @@ static void *io_main(void *arg) {
   while (!atomic_load_explicit(&p->stop, memory_order_acquire)) {
     /* at most one mailbox's worth per loop, so receiving is never starved */
     for (int i = 0; i < HK_PX_MBOX_CAP && hk_px_mbox_pop(p->cfg.out, &q); i++) publish(p, &q);
+    if (p->cfg.desc && p->cfg.desc_ms > 0 && mono_ns() >= p->desc_next) {
+      publish_desc(p);
+      p->desc_next = mono_ns() + (int64_t)p->cfg.desc_ms * 1000000;
+    }
     lcm_handle_timeout(p->lcm, p->cfg.poll_ms);
     int want = 1;
     if (atomic_compare_exchange_strong(&p->call_state, &want, 2)) {
@@ -263,6 +304,7 @@ hk_status hk_lcm_port_start(hk_lcm_port *p, const hk_lcm_port_config *cfg) {
   snprintf(p->ch_out, sizeof p->ch_out, "%sOUTPUTS", c->prefix);
   snprintf(p->ch_status, sizeof p->ch_status, "%sSTATUS", c->prefix);
   snprintf(p->ch_ack, sizeof p->ch_ack, "%sPARAM_ACK", c->prefix);
+  snprintf(p->ch_desc, sizeof p->ch_desc, "%sDESC", c->prefix);
   p->lcm = lcm_create(c->url);
   if (!p->lcm) {
     if (strncmp(c->url, "udpm://", 7) == 0)
@@ -283,6 +325,8 @@ hk_status hk_lcm_port_start(hk_lcm_port *p, const hk_lcm_port_config *cfg) {
   }
   atomic_init(&p->stop, 0);
   atomic_init(&p->call_state, 0);
+  if (c->desc) publish_desc(p); /* at once, before the first outputs */
+  p->desc_next = mono_ns() + (int64_t)c->desc_ms * 1000000;
   if (pthread_create(&p->thread, NULL, io_main, p) != 0) {
     hk_msgf(&p->msg, "LCM port: pthread_create failed");
     lcm_destroy(p->lcm);

@@ -42,8 +42,12 @@ typedef struct _lcm_t lcm_t;
 /** hk_px_msg.flags of a message in the out mailbox: what to publish. */
 enum {
   HK_LCM_OUT_OUTPUTS = 0, /**< v[0..n-1] are outputs, published as outputs_t */
-  HK_LCM_OUT_STATUS = 1   /**< v[] holds the HK_LCM_ST_* slots, published as status_t */
+  HK_LCM_OUT_STATUS = 1,  /**< v[] holds the HK_LCM_ST_* slots, published as status_t */
+  HK_LCM_OUT_ACK = 2      /**< an acknowledgement (hk_lcm_ack_pack), published as param_ack_t */
 };
+
+/** Bytes of an acknowledgement's message text carried in an hk_px_msg (NUL included). */
+#define HK_LCM_ACK_TEXT (sizeof(double) * (HK_PX_MAX_SIG - 2))
 
 /** Slots of a status message's v[] (hk_lcm_status_pack); the rx_* fields of status_t are
  *  filled by the I/O thread from its own counters. */
@@ -71,6 +75,10 @@ typedef struct hk_lcm_port_config {
   /** Resolve a parameter name to an index (I/O thread; < 0: unknown); may be NULL. */
   int (*resolve)(void *ctx, const char *name);
   void *ctx;                      /**< for resolve */
+  /** Published on <prefix>DESC at start and every desc_ms; caller storage that outlives the
+   *  port, every string non-NULL; may be NULL (no DESC). */
+  const hilkit_channel_desc_t *desc;
+  int desc_ms;                    /**< DESC period [ms] (0: at start only) */
 } hk_lcm_port_config;
 
 /** Receive counters: written by the I/O thread only, read from any thread (relaxed). */
@@ -89,7 +97,8 @@ typedef struct hk_lcm_port_counts {
   uint64_t param_bad;     /**< malformed, unknown name, no resolver, or param full */
   uint64_t tx_outputs;    /**< outputs_t published */
   uint64_t tx_status;     /**< status_t published */
-  uint64_t tx_ack;        /**< param_ack_t refusals published */
+  uint64_t tx_ack;        /**< param_ack_t published (refusals here, and the real-time side's) */
+  uint64_t tx_desc;       /**< channel_desc_t published */
   uint64_t tx_fail;       /**< lcm_publish returned an error */
   uint64_t loops;         /**< I/O loop iterations */
 } hk_lcm_port_counts;
@@ -102,6 +111,8 @@ typedef struct hk_lcm_port {
   hk_lcm_port_config cfg;
   char ch_cmd[HK_LCM_CHAN_LEN], ch_param[HK_LCM_CHAN_LEN];
   char ch_out[HK_LCM_CHAN_LEN], ch_status[HK_LCM_CHAN_LEN], ch_ack[HK_LCM_CHAN_LEN];
+  char ch_desc[HK_LCM_CHAN_LEN];
+  int64_t desc_next;  /* CLOCK_MONOTONIC ns of the next DESC */
   lcm_t *lcm;
   pthread_t thread;
   int running;
@@ -120,6 +131,7 @@ typedef struct hk_lcm_port {
   uint8_t buf_st[HK_LCM_STATUS_SIZE];
   char ack_text[HK_MSG_LEN];
   uint8_t buf_ack[8 + 8 + 4 + 8 + 4 + HK_MSG_LEN];
+  uint8_t buf_desc[HK_LCM_DESC_MAX];
   hk_msg msg; /**< the last refusal, one line */
 } hk_lcm_port;
 
@@ -145,6 +157,12 @@ hk_status hk_lcm_port_call(hk_lcm_port *p, hk_lcm_port_fn fn, void *ctx, int tim
  *  status and TET histogram, the saturation count and the watchdog's stale mask. */
 void hk_lcm_status_pack(hk_px_msg *msg, const hk_px_exec *ex, uint64_t saturations,
                         uint32_t stale_mask);
+
+/** Real-time side: fill msg as an acknowledgement (flags HK_LCM_OUT_ACK) of request id with a
+ *  param_ack_t status, the first step run with the new value (-1: not applied) and a message
+ *  (truncated to HK_LCM_ACK_TEXT - 1 bytes; NULL: ""). Bounded, no allocation. */
+void hk_lcm_ack_pack(hk_px_msg *msg, int64_t id, int32_t status, int64_t applied_step,
+                     const char *text);
 
 /* ---- staleness watchdog (real-time side; bounded, no allocation) --------------------- */
 

@@ -3,8 +3,8 @@
  * One I/O period is a whole number N of integration steps (h = 1e-4 under 1 kHz I/O: N = 10).
  * Each period: hk_sys_step1 (outputs at the period's start, a pending parameter swapped in),
  * the user's I/O callback (read inputs, write outputs: the future transport), in lockstep the
- * exchange of a step-tagged output for the command naming that step, then hk_sys_step2 and
- * N - 1 whole steps. The step index of the period's first step is hk_sys.n at the callback.
+ * exchange of a step-tagged output for the command naming that step, the post callback (the
+ * inputs are final), then hk_sys_step2 and N - 1 whole steps. The step index of the period's first step is hk_sys.n at the callback.
  *
  * Pacing: real time on CLOCK_MONOTONIC deadlines (clock_nanosleep TIMER_ABSTIME; a speed
  * factor divides the wall period), as fast as possible, or lockstep (PX4-like: every output
@@ -142,6 +142,8 @@ typedef struct hk_px_config {
   int dma_latency;        /**< hold /dev/cpu_dma_latency at 0 while the executive lives */
   hk_px_io_fn io;         /**< per-period I/O, may be NULL */
   hk_px_publish_fn publish; /**< step-tagged outputs each period, may be NULL */
+  hk_px_io_fn post;       /**< after the period's inputs are final (lockstep exchange done),
+                               before its steps: e.g. to log the inputs taken; may be NULL */
   void *ctx;              /**< for io and publish */
   hk_px_mbox *cmd;        /**< commands (SI inputs); lockstep needs it, else the newest applies */
   hk_px_clock clock;      /**< time source (tests); zero: CLOCK_MONOTONIC */

@@ -258,6 +258,7 @@ static int64_t period(hk_px_exec *ex, int *quit, hk_status *st) {
     if (c->publish) c->publish(c->ctx, &ex->out);
   }
   if (c->pace == HK_PX_LOCKSTEP) waited = lockstep_wait(ex, ex->out.step);
+  if (c->post && c->post(c->ctx, ex) != 0) *quit = 1;
   *st = hk_sys_step2(s);
   for (uint32_t k = 1; k < ex->steps_per_period && *st == HK_OK; k++) *st = hk_sys_step(s);
   return waited;
