@@ -26,7 +26,10 @@ bash tools/deps.sh --cross || true
 need() { command -v "$1" >/dev/null || { skipped+=("$2: $1 not installed"); return 1; }; }
 for p in "${targets[@]}"; do
   case $p in
-    aarch64-linux) need aarch64-linux-gnu-gcc "$p" && need qemu-aarch64 "$p" || continue ;;
+    aarch64-linux) need aarch64-linux-gnu-gcc "$p" && need qemu-aarch64 "$p" || continue
+      # arm64 liblcm for the LCM port (build/sysroot-arm64); without it the preset runs without
+      # LCM, which ports/lcm refuses under CI=true
+      bash tools/sysroot-arm64.sh || echo "test-all.sh: no arm64 liblcm: $p without the LCM port" >&2 ;;
     armhf-linux) need arm-linux-gnueabihf-gcc "$p" && need qemu-arm "$p" || continue ;;
     cortex-*) need arm-none-eabi-gcc "$p" && need qemu-system-arm "$p" || continue ;;
   esac

@@ -1,0 +1,110 @@
+#!/usr/bin/env bash
+# sysroot-arm64.sh [DIR] - unpack Debian's arm64 liblcm (liblcm1, liblcm-dev) and the libraries
+# it needs at run time (glib and its dependencies) into DIR (default build/sysroot-arm64, where
+# cmake/toolchains/aarch64-linux.cmake looks), for the aarch64-linux preset's LCM port and tests.
+# arm64 packages cannot be co-installed with the amd64 ones, so nothing is installed: a private
+# apt state (arch arm64 only, the machine's Debian mirrors, empty dpkg status, in a temporary
+# directory) downloads the .deb files, and `dpkg -x` unpacks them. The machine's dpkg and apt
+# configuration are left untouched. libc, libgcc_s and ld.so come from the cross toolchain
+# (/usr/aarch64-linux-gnu, libc6-dev-arm64-cross), so those packages are left out.
+# Idempotent: a complete DIR (its .hk-sysroot stamp) is kept as it is; delete DIR to refresh.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+dir=${1:-$root/build/sysroot-arm64}
+lib=usr/lib/aarch64-linux-gnu
+cross=/usr/aarch64-linux-gnu/lib
+die() { echo "sysroot-arm64.sh: $*" >&2; exit 1; }
+
+if [ -f "$dir/.hk-sysroot" ] && [ -e "$dir/$lib/liblcm.so.1" ] && [ -f "$dir/usr/include/lcm/lcm.h" ]; then
+  exit 0
+fi
+command -v apt-get >/dev/null && command -v dpkg-deb >/dev/null ||
+  die "needs apt-get and dpkg-deb (Debian or Ubuntu) to fetch arm64 liblcm"
+readelf=$(command -v aarch64-linux-gnu-readelf || command -v readelf || true)
+[ -n "$readelf" ] || die "needs readelf (binutils-aarch64-linux-gnu: bash tools/deps.sh --cross)"
+[ -e "$cross/libc.so.6" ] || die "no arm64 libc in $cross (libc6-dev-arm64-cross: bash tools/deps.sh --cross)"
+
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+mkdir -p "$tmp/lists/partial" "$tmp/cache/archives/partial" "$tmp/parts" "$tmp/prefs" "$tmp/debs"
+: >"$tmp/status"
+
+# the machine's Debian sources (one-line and deb822 formats), main component only, arm64 only;
+# third-party repositories are left out (they need not serve arm64)
+key=/usr/share/keyrings/debian-archive-keyring.gpg
+opt="arch=arm64"
+[ -f "$key" ] && opt="$opt signed-by=$key"
+debian_uri='^[a-z+]+://[^ ]*/debian(-security)?/?$'
+{
+  for f in /etc/apt/sources.list /etc/apt/sources.list.d/*.list; do
+    [ -f "$f" ] || continue
+    awk -v re="$debian_uri" '$1 == "deb" { i = 2; if ($2 ~ /^\[/) { while ($i !~ /\]$/) i++; i++ }
+      if ($i ~ re) print $i, $(i + 1) }' "$f"
+  done
+  for f in /etc/apt/sources.list.d/*.sources; do
+    [ -f "$f" ] || continue
+    awk -v re="$debian_uri" 'BEGIN { RS = ""; FS = "\n" }
+      { types = uris = suites = ""
+        for (k = 1; k <= NF; k++) {
+          if ($k ~ /^Types:/) types = $k; else if ($k ~ /^URIs:/) uris = $k
+          else if ($k ~ /^Suites:/) suites = $k
+          else if ($k ~ /^Enabled: *no/) types = "" }
+        if (types !~ /[ :]deb( |$)/) next
+        nu = split(uris, u, " "); ns = split(suites, s, " ")
+        for (a = 2; a <= nu; a++) if (u[a] ~ re) for (b = 2; b <= ns; b++) print u[a], s[b] }' "$f"
+  done
+} | sort -u >"$tmp/suites"
+while read -r uri suite; do echo "deb [$opt] $uri $suite main"; done <"$tmp/suites" >"$tmp/sources.list"
+if [ ! -s "$tmp/sources.list" ]; then
+  suite=$(. /etc/os-release && echo "${VERSION_CODENAME:-bookworm}")
+  echo "http://deb.debian.org/debian $suite" >"$tmp/suites"
+  echo "deb [$opt] http://deb.debian.org/debian $suite main" >"$tmp/sources.list"
+fi
+
+apt_opts=(-q -o APT::Architecture=arm64 -o APT::Architectures=arm64
+  -o Dir::State::Lists="$tmp/lists" -o Dir::Cache="$tmp/cache" -o Dir::State::status="$tmp/status"
+  -o Dir::Etc::SourceList="$tmp/sources.list" -o Dir::Etc::SourceParts="$tmp/parts"
+  -o Dir::Etc::Preferences="$tmp/prefs/none" -o Dir::Etc::PreferencesParts="$tmp/prefs"
+  -o Debug::NoLocking=1 -o Acquire::Languages=none
+  -o Acquire::IndexTargets::deb::DEP-11::DefaultEnabled=false
+  -o Acquire::IndexTargets::deb::DEP-11-icons::DefaultEnabled=false
+  -o Acquire::IndexTargets::deb::DEP-11-icons-small::DefaultEnabled=false)
+[ "$(id -u)" -eq 0 ] && apt_opts+=(-o APT::Sandbox::User=root)
+echo "sysroot-arm64.sh: arm64 package lists from $(paste -sd, "$tmp/suites")" >&2
+apt-get "${apt_opts[@]}" update >"$tmp/update.log" 2>&1 ||
+  { cat "$tmp/update.log" >&2; die "apt-get update of the arm64 lists failed"; }
+apt-cache "${apt_opts[@]}" show liblcm1 >/dev/null 2>&1 ||
+  die "the mirror serves no arm64 liblcm1 ($(paste -sd, "$tmp/suites"))"
+
+# liblcm1's run-time closure, without what the cross toolchain provides
+pkgs=$(apt-cache "${apt_opts[@]}" depends --recurse --no-recommends --no-suggests --no-conflicts \
+  --no-breaks --no-replaces --no-enhances liblcm1 | grep -v '^ ' | grep -v '^<' |
+  grep -vxE 'libc6|libgcc-s1|gcc-[0-9]+-base|libcrypt1' | sort -u)
+pkgs="$pkgs liblcm-dev"
+(cd "$tmp/debs" && apt-get "${apt_opts[@]}" download $pkgs >"$tmp/download.log" 2>&1) ||
+  { cat "$tmp/download.log" >&2; die "apt-get download of $pkgs failed"; }
+
+new=$dir.new
+rm -rf "$new"
+mkdir -p "$new/$lib"
+for d in "$tmp"/debs/*.deb; do
+  dpkg -x "$d" "$new"
+  dpkg-deb -W --showformat='${Package} ${Version}\n' "$d" >>"$new/.hk-sysroot.tmp"
+done
+# /lib/aarch64-linux-gnu (zlib, libselinux) merged into /usr/lib, as usrmerge would: one
+# directory for the linker's -rpath-link and the run-time LD_LIBRARY_PATH
+if [ -d "$new/lib/aarch64-linux-gnu" ]; then
+  cp -a "$new/lib/aarch64-linux-gnu/." "$new/$lib/" && rm -rf "$new/lib"
+fi
+[ -f "$new/usr/include/lcm/lcm.h" ] && [ -e "$new/$lib/liblcm.so" ] || die "no lcm.h or liblcm.so in the packages"
+# every library needed at run time is in the sysroot or in the cross toolchain's libc
+for so in "$new/$lib"/*.so.*; do
+  [ -L "$so" ] && continue
+  for n in $("$readelf" -d "$so" | sed -n 's/.*(NEEDED).*\[\(.*\)\]/\1/p'); do
+    [ -e "$new/$lib/$n" ] || [ -e "$cross/$n" ] || die "$(basename "$so") needs $n, found neither in the sysroot nor in $cross"
+  done
+done
+mv "$new/.hk-sysroot.tmp" "$new/.hk-sysroot"
+rm -rf "$dir"
+mv "$new" "$dir"
+echo "sysroot-arm64.sh: $dir: $(awk '{print $1 "=" $2}' "$dir/.hk-sysroot" | paste -sd' ' -)" >&2
