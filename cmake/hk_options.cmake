@@ -26,10 +26,11 @@ if(HK_SANITIZE)
   target_link_options(hk_options INTERFACE -fsanitize=address,undefined)
 endif()
 
-# hk_add_test(NAME SOURCES src... BUILDS double float fixed [LIBS lib...])
-# Registers a CMocka test with CTest only in the scalar builds it declares.
+# hk_add_test(NAME SOURCES src... BUILDS double float fixed [LIBS lib...] [NETNS])
+# Registers a CMocka test with CTest only in the scalar builds it declares; NETNS runs it in a
+# network namespace of its own (tests that use LCM over UDP multicast).
 function(hk_add_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;BUILDS;LIBS" ${ARGN})
+  cmake_parse_arguments(T "NETNS" "" "SOURCES;BUILDS;LIBS" ${ARGN})
   if(NOT HK_SCALAR IN_LIST T_BUILDS)
     return()
   endif()
@@ -42,7 +43,14 @@ function(hk_add_test name)
     get_target_property(ld hk_baremetal HK_LINKER_SCRIPT)
     set_target_properties(${name} PROPERTIES LINK_DEPENDS ${ld})
   endif()
-  add_test(NAME ${name} COMMAND ${name})
+  if(T_NETNS)
+    # a network namespace of its own with multicast on loopback (tests/support/hk_netns.sh);
+    # the emulator of a cross build goes between the wrapper and the test
+    add_test(NAME ${name} COMMAND ${PROJECT_SOURCE_DIR}/tests/support/hk_netns.sh
+      ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:${name}>)
+  else()
+    add_test(NAME ${name} COMMAND ${name})
+  endif()
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "CMOCKA_MESSAGE_OUTPUT=stdout" TIMEOUT 600)
 endfunction()
 

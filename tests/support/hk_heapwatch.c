@@ -24,10 +24,18 @@ extern void __libc_free(void *);
 
 volatile int hk_heap_armed;
 volatile unsigned long hk_heap_armed_calls, hk_heap_total_calls;
+#ifndef __NEWLIB__
+_Thread_local int hk_heap_thread_armed;
+#define THREAD_ARMED hk_heap_thread_armed
+#else
+#define THREAD_ARMED 0
+#endif
 
 static void count(void) {
+  /* not atomic: exact while one thread allocates at a time, a lower bound otherwise; the
+   * verdict (zero armed calls) holds either way */
   hk_heap_total_calls++;
-  if (hk_heap_armed) hk_heap_armed_calls++;
+  if (hk_heap_armed || THREAD_ARMED) hk_heap_armed_calls++;
 }
 
 void *malloc(size_t n) {

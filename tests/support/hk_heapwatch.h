@@ -11,6 +11,11 @@
 
 /** Set around the code that must not allocate (and nothing else: CMocka and printing may). */
 extern volatile int hk_heap_armed;
+#ifndef __NEWLIB__
+/** Set on one thread around code that must not allocate while other threads may (e.g. the
+ *  real-time thread beside liblcm's I/O thread); counted in hk_heap_armed_calls too. */
+extern _Thread_local int hk_heap_thread_armed;
+#endif
 /** Allocator calls while armed. */
 extern volatile unsigned long hk_heap_armed_calls;
 /** Allocator calls in all. */
