@@ -201,26 +201,8 @@ static void publish(hk_lcm_port *p, const hk_px_msg *q) {
   }
   if (q->flags == HK_LCM_OUT_STATUS) {
     hilkit_status_t *s = &p->tx_st;
-    const double *v = q->v;
-    s->step = (int64_t)q->step;
-    s->t = v[HK_LCM_ST_T];
-    s->periods = (int64_t)v[HK_LCM_ST_PERIODS];
-    s->tet_min_ns = (int64_t)v[HK_LCM_ST_TET_MIN];
-    s->tet_mean_ns = (int64_t)v[HK_LCM_ST_TET_MEAN];
-    s->tet_max_ns = (int64_t)v[HK_LCM_ST_TET_MAX];
-    s->tet_p99_ns = (int64_t)v[HK_LCM_ST_TET_P99];
-    s->overruns = (int64_t)v[HK_LCM_ST_OVERRUNS];
-    s->skipped = (int64_t)v[HK_LCM_ST_SKIPPED];
-    s->wd_misses = (int64_t)v[HK_LCM_ST_WD_MISSES];
-    s->cmd_ok = (int64_t)v[HK_LCM_ST_CMD_OK];
-    s->cmd_stale = (int64_t)v[HK_LCM_ST_CMD_STALE];
-    s->saturations = (int64_t)v[HK_LCM_ST_SATURATIONS];
-    s->stale_mask = (int32_t)v[HK_LCM_ST_STALE_MASK];
-    s->fault = (int32_t)v[HK_LCM_ST_FAULT];
     hk_lcm_port_counts c = hk_lcm_port_get_counts(p);
-    s->rx_dropped = (int64_t)c.dropped;
-    s->rx_malformed = (int64_t)(c.short_ + c.fingerprint + c.count + c.length);
-    s->rx_out_of_range = (int64_t)(c.nan + c.range);
+    hk_lcm_status_fill(s, q, &c);
     int n = hilkit_status_t_encode(p->buf_st, 0, (int)sizeof p->buf_st, s);
     rc = n < 0 ? -1 : lcm_publish(p->lcm, p->ch_status, p->buf_st, (unsigned)n);
     cinc(p, rc == 0 ? CI(tx_status) : CI(tx_fail));
@@ -376,6 +358,28 @@ hk_status hk_lcm_port_call(hk_lcm_port *p, hk_lcm_port_fn fn, void *ctx, int tim
   }
   atomic_store(&p->call_state, 0);
   return HK_OK;
+}
+
+void hk_lcm_status_fill(hilkit_status_t *s, const hk_px_msg *q, const hk_lcm_port_counts *c) {
+  const double *v = q->v;
+  s->step = (int64_t)q->step;
+  s->t = v[HK_LCM_ST_T];
+  s->periods = (int64_t)v[HK_LCM_ST_PERIODS];
+  s->tet_min_ns = (int64_t)v[HK_LCM_ST_TET_MIN];
+  s->tet_mean_ns = (int64_t)v[HK_LCM_ST_TET_MEAN];
+  s->tet_max_ns = (int64_t)v[HK_LCM_ST_TET_MAX];
+  s->tet_p99_ns = (int64_t)v[HK_LCM_ST_TET_P99];
+  s->overruns = (int64_t)v[HK_LCM_ST_OVERRUNS];
+  s->skipped = (int64_t)v[HK_LCM_ST_SKIPPED];
+  s->wd_misses = (int64_t)v[HK_LCM_ST_WD_MISSES];
+  s->cmd_ok = (int64_t)v[HK_LCM_ST_CMD_OK];
+  s->cmd_stale = (int64_t)v[HK_LCM_ST_CMD_STALE];
+  s->saturations = (int64_t)v[HK_LCM_ST_SATURATIONS];
+  s->stale_mask = (int32_t)v[HK_LCM_ST_STALE_MASK];
+  s->fault = (int32_t)v[HK_LCM_ST_FAULT];
+  s->rx_dropped = (int64_t)c->dropped;
+  s->rx_malformed = (int64_t)(c->short_ + c->fingerprint + c->count + c->length);
+  s->rx_out_of_range = (int64_t)(c->nan + c->range);
 }
 
 void hk_lcm_status_pack(hk_px_msg *msg, const hk_px_exec *ex, uint64_t saturations,

@@ -158,6 +158,9 @@ hk_status hk_lcm_port_call(hk_lcm_port *p, hk_lcm_port_fn fn, void *ctx, int tim
 void hk_lcm_status_pack(hk_px_msg *msg, const hk_px_exec *ex, uint64_t saturations,
                         uint32_t stale_mask);
 
+/** Fill a status_t from a status message (hk_lcm_status_pack) and the port's counters. */
+void hk_lcm_status_fill(hilkit_status_t *s, const hk_px_msg *q, const hk_lcm_port_counts *c);
+
 /** Real-time side: fill msg as an acknowledgement (flags HK_LCM_OUT_ACK) of request id with a
  *  param_ack_t status, the first step run with the new value (-1: not applied) and a message
  *  (truncated to HK_LCM_ACK_TEXT - 1 bytes; NULL: ""). Bounded, no allocation. */

@@ -25,6 +25,7 @@
 #include <string.h>
 
 #include "compose.h"
+#include "live.h"
 #include "hk_plant.h"
 #include "plants/plants.h"
 
@@ -35,7 +36,8 @@ static void usage(FILE *f) {
           "hilkit - fixed-step, allocation-free plant simulation\n"
           "\n"
           "usage:\n"
-          "  hilkit run PLANT [options]   run a built-in plant, write CSV\n"
+          "  hilkit run PLANT [options]   run a built-in plant: a batch run writing CSV, or a live\n"
+          "                               run paced in real time talking LCM (options below)\n"
           "  hilkit list                  list the built-in plants and methods\n"
           "  hilkit describe PLANT        every state, input, output and parameter of a plant:\n"
           "                               unit, SI range, nominal and value in force\n"
@@ -53,8 +55,10 @@ static void usage(FILE *f) {
           "  --out FILE   CSV file (default: standard output)\n"
           "  --set M.P=V  set parameter P of model M to V (SI) before the run; repeatable\n"
           "               (hilkit describe PLANT lists the parameters, ranges and values)\n"
-          "\n"
-          "scalar build: %s\n",
+          "\n");
+  hk_live_usage(f);
+  fprintf(f, "%s\nscalar build: %s\n",
+          hk_live_available() ? "" : "(this build has no LCM port: the live options are refused)\n",
           HK_SCALAR_NAME);
 }
 
@@ -256,12 +260,37 @@ static int cmd_run(int argc, char **argv) {
   hk_method m = p->method;
   double h = p->h, t_end = p->t_end, every_d = 1;
   const char *out = NULL;
-  enum { MAX_SET = 32 };
+  enum { MAX_SET = 32, MAX_LIVE = 64 };
+  char *live[MAX_LIVE];
+  static char on[] = "on";
+  int nlive = 0, csv_opt = 0;
   const char *set_name[MAX_SET];
   double set_val[MAX_SET];
   int nset = 0;
   for (int i = 1; i < argc; i++) {
     const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
+    if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
+      usage(stdout);
+      return 0;
+    }
+    if (hk_live_is_option(a)) {
+      if (nlive + 2 > MAX_LIVE) {
+        fprintf(stderr, "hilkit run: too many options\n");
+        return 2;
+      }
+      live[nlive++] = argv[i];
+      /* --lcm alone is --lcm on */
+      if (!strcmp(a, "--lcm") && (!v || (strcmp(v, "on") && strcmp(v, "off")))) {
+        live[nlive++] = on;
+        continue;
+      }
+      if (!v) {
+        fprintf(stderr, "hilkit run: option %s needs a value\n", a);
+        return 2;
+      }
+      live[nlive++] = argv[++i];
+      continue;
+    }
     if (!v) {
       fprintf(stderr, "hilkit run: option %s needs a value\n", a);
       return 2;
@@ -285,12 +314,14 @@ static int cmd_run(int argc, char **argv) {
         return 2;
       }
     } else if (!strcmp(a, "--every")) {
+      csv_opt = 1;
       if (parse_double(v, &every_d) || !(every_d >= 1) || every_d > 1e9) {
         fprintf(stderr, "hilkit run: --every %s: must be a whole number >= 1\n", v);
         return 2;
       }
     } else if (!strcmp(a, "--out")) {
       out = v;
+      csv_opt = 1;
     } else if (!strcmp(a, "--set")) {
       const char *eq = strchr(v, '=');
       if (!eq || eq == v || nset == MAX_SET || parse_double(eq + 1, &set_val[nset])) {
@@ -325,6 +356,14 @@ static int cmd_run(int argc, char **argv) {
       fprintf(stderr, "hilkit run: --set %s: %s\n", set_name[k], sys.msg.text);
       return 2;
     }
+  }
+  if (nlive > 0) {
+    if (csv_opt) {
+      fprintf(stderr, "hilkit run: --out and --every write the CSV of a batch run; a live run "
+                      "(paced, with LCM) writes its log with --log FILE\n");
+      return 2;
+    }
+    return hk_live_run(p, &sys, hk_method_name(m), t_end, nlive, live);
   }
   FILE *f = out ? fopen(out, "w") : stdout;
   if (!f) {

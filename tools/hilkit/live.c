@@ -1,0 +1,284 @@
+/* live.c - `hilkit run PLANT --lcm ...`: the main job (issue 5). Options are parsed here, the
+ * run itself is ports/lcm/hk_lcm_run.h; SIGINT and SIGTERM end the run after its period, the
+ * log is flushed and the summary printed. */
+#define _POSIX_C_SOURCE 200809L
+#include "live.h"
+
+#include <errno.h>
+#include <math.h>
+#include <signal.h>
+#include <stdlib.h>
+#include <string.h>
+
+static const char *const live_opts[] = {"--lcm",         "--url",        "--prefix",  "--pace",
+                                        "--io-rate",     "--speed",      "--timeout", "--log",
+                                        "--safe",        "--status-rate", "--start-timeout",
+                                        "--rt-priority", "--cpu",        "--overrun", "--catchup",
+                                        "--mlock",       NULL};
+
+int hk_live_is_option(const char *a) {
+  for (int i = 0; live_opts[i]; i++)
+    if (!strcmp(a, live_opts[i])) return 1;
+  return 0;
+}
+
+void hk_live_usage(FILE *f) {
+  fprintf(f,
+          "live run options (any of them runs the plant paced by the real-time executive):\n"
+          "  --lcm on|off       the LCM port (default on for a live run)\n"
+          "  --url URL          LCM provider (default udpm://239.255.76.67:7667?ttl=0: this\n"
+          "                     machine only); memq:// for a process alone\n"
+          "  --prefix P         channel prefix (default HK_<PLANT>_): P+OUTPUTS outputs_t,\n"
+          "                     P+COMMAND command_t, P+STATUS status_t, P+DESC channel_desc_t,\n"
+          "                     P+PARAM param_request_t, P+PARAM_ACK param_ack_t\n"
+          "  --pace MODE        realtime (default), afap (as fast as possible) or lockstep\n"
+          "                     (each period waits for the command naming its step)\n"
+          "  --io-rate HZ       I/O rate (default 1000); the period must be a whole number of\n"
+          "                     steps h\n"
+          "  --speed X          real time: simulated seconds per wall second (default 1)\n"
+          "  --timeout S        lockstep: wait per period for the command (default 1); realtime\n"
+          "                     and afap: seconds without a command before the inputs take\n"
+          "                     their safe values (default 0.1)\n"
+          "  --safe NAME=V      safe value of external input NAME (SI, default 0); repeatable\n"
+          "  --log FILE         write an LCM event log (lcm-logplayer, Python lcm.EventLog)\n"
+          "  --status-rate HZ   STATUS rate in simulated time (default 10)\n"
+          "  --start-timeout S  wait for the controller's first command (default 10; 0: no wait)\n"
+          "  --rt-priority N    SCHED_FIFO priority 1..99 (default 80; 0: none); refused\n"
+          "                     priority, affinity or mlockall only warn\n"
+          "  --cpu N            pin to CPU N (default: none)\n"
+          "  --mlock on|off     mlockall and pre-faulted stack (default on)\n"
+          "  --overrun P        skip (default) or catchup\n"
+          "  --catchup N        catch-up policy: missed periods run back to back at most (default 2)\n"
+          "  --t S              simulated duration; 0 runs until SIGINT/SIGTERM\n");
+}
+
+#ifdef HK_HAVE_LCM_RUN
+#include "hk_lcm_run.h"
+
+static hk_lcm_runner R;
+
+static void on_signal(int sig) {
+  (void)sig;
+  hk_lcm_run_stop(&R);
+}
+
+int hk_live_available(void) { return 1; }
+
+static int num(const char *opt, const char *v, double lo, double hi, double *out) {
+  char *end;
+  errno = 0;
+  double x = strtod(v, &end);
+  if (errno || end == v || *end || !(x >= lo) || !(x <= hi)) {
+    fprintf(stderr, "hilkit run: %s %s: expected a number in [%g, %g]\n", opt, v, lo, hi);
+    return -1;
+  }
+  *out = x;
+  return 0;
+}
+
+static int onoff(const char *opt, const char *v, int *out) {
+  if (!strcmp(v, "on") || !strcmp(v, "1")) *out = 1;
+  else if (!strcmp(v, "off") || !strcmp(v, "0")) *out = 0;
+  else {
+    fprintf(stderr, "hilkit run: %s %s: expected on or off\n", opt, v);
+    return -1;
+  }
+  return 0;
+}
+
+static double ms(double ns) { return ns * 1e-6; }
+
+int hk_live_run(const hk_plant *p, hk_system *s, const char *method, double t_end, int argc,
+                char **argv) {
+  static hk_lcm_run_config c;
+  hk_lcm_run_config_default(&c);
+  c.plant = p->name;
+  c.method = method;
+  c.px.rt_priority = 80;
+  c.px.lock_memory = 1;
+  c.px.dma_latency = 1;
+  c.px.catchup_max = 2;
+  snprintf(c.port.prefix, sizeof c.port.prefix, "HK_");
+  size_t k = 3;
+  for (const char *q = p->name; *q && k + 2 < sizeof c.port.prefix; q++, k++)
+    c.port.prefix[k] = (*q >= 'a' && *q <= 'z') ? (char)(*q - 'a' + 'A') : *q;
+  c.port.prefix[k++] = '_';
+  c.port.prefix[k] = 0;
+  double rate = 1000, status_rate = 10, timeout = -1, v;
+  int mlock = 1;
+  for (int i = 0; i + 1 < argc; i += 2) {
+    const char *a = argv[i], *val = argv[i + 1];
+    if (!strcmp(a, "--lcm")) {
+      if (onoff(a, val, &c.lcm)) return 2;
+    } else if (!strcmp(a, "--url")) {
+      if (strlen(val) >= sizeof c.port.url) {
+        fprintf(stderr, "hilkit run: --url: longer than %zu characters\n", sizeof c.port.url - 1);
+        return 2;
+      }
+      snprintf(c.port.url, sizeof c.port.url, "%s", val);
+    } else if (!strcmp(a, "--prefix")) {
+      if (strlen(val) >= sizeof c.port.prefix) {
+        fprintf(stderr, "hilkit run: --prefix: longer than %zu characters\n",
+                sizeof c.port.prefix - 1);
+        return 2;
+      }
+      snprintf(c.port.prefix, sizeof c.port.prefix, "%s", val);
+    } else if (!strcmp(a, "--pace")) {
+      if (!strcmp(val, "realtime")) c.px.pace = HK_PX_REALTIME;
+      else if (!strcmp(val, "afap")) c.px.pace = HK_PX_AFAP;
+      else if (!strcmp(val, "lockstep")) c.px.pace = HK_PX_LOCKSTEP;
+      else {
+        fprintf(stderr, "hilkit run: --pace %s: expected realtime, afap or lockstep\n", val);
+        return 2;
+      }
+    } else if (!strcmp(a, "--io-rate")) {
+      if (num(a, val, 1e-3, 1e7, &rate)) return 2;
+    } else if (!strcmp(a, "--speed")) {
+      if (num(a, val, 1e-6, 1e6, &c.px.speed)) return 2;
+    } else if (!strcmp(a, "--timeout")) {
+      if (num(a, val, 1e-6, 3600, &timeout)) return 2;
+    } else if (!strcmp(a, "--log")) {
+      c.log_path = val;
+    } else if (!strcmp(a, "--safe")) {
+      const char *eq = strchr(val, '=');
+      char name[HK_MAX_NAME];
+      size_t len = eq ? (size_t)(eq - val) : 0;
+      if (!eq || len == 0 || len >= sizeof name) {
+        fprintf(stderr, "hilkit run: --safe %s: expected INPUT=VALUE\n", val);
+        return 2;
+      }
+      memcpy(name, val, len);
+      name[len] = 0;
+      int e = hk_sys_find_input(s, name);
+      if (e < 0) {
+        fprintf(stderr, "hilkit run: --safe %s: %s has no external input %s (inputs:", val,
+                p->name, name);
+        for (int j = 0; j < s->n_ext_in; j++) fprintf(stderr, " %s", s->ext_in_name[j]);
+        fprintf(stderr, ")\n");
+        return 2;
+      }
+      if (num(a, eq + 1, -1e300, 1e300, &c.safe[e])) return 2;
+    } else if (!strcmp(a, "--status-rate")) {
+      if (num(a, val, 1e-3, 1e6, &status_rate)) return 2;
+    } else if (!strcmp(a, "--start-timeout")) {
+      if (num(a, val, 0, 3600, &c.start_timeout)) return 2;
+    } else if (!strcmp(a, "--rt-priority")) {
+      if (num(a, val, 0, 99, &v) || v != floor(v)) return 2;
+      c.px.rt_priority = (int)v;
+    } else if (!strcmp(a, "--cpu")) {
+      if (num(a, val, 0, 1023, &v) || v != floor(v)) return 2;
+      c.px.cpu = (int)v;
+    } else if (!strcmp(a, "--mlock")) {
+      if (onoff(a, val, &mlock)) return 2;
+    } else if (!strcmp(a, "--overrun")) {
+      if (!strcmp(val, "skip")) c.px.overrun = HK_PX_SKIP;
+      else if (!strcmp(val, "catchup")) c.px.overrun = HK_PX_CATCHUP;
+      else {
+        fprintf(stderr, "hilkit run: --overrun %s: expected skip or catchup\n", val);
+        return 2;
+      }
+    } else if (!strcmp(a, "--catchup")) {
+      if (num(a, val, 0, 1000, &v) || v != floor(v)) return 2;
+      c.px.catchup_max = (uint32_t)v;
+    }
+  }
+  c.px.lock_memory = mlock;
+  c.px.period = 1.0 / rate;
+  double spp = c.px.period / s->h;
+  if (fabs(spp - floor(spp + 0.5)) > 1e-9 * spp || floor(spp + 0.5) < 1) {
+    fprintf(stderr,
+            "hilkit run: --io-rate %g: the I/O period %g s is not a whole number of steps h = %g s "
+            "(choose a rate dividing %g Hz)\n",
+            rate, c.px.period, s->h, 1.0 / s->h);
+    return 2;
+  }
+  c.px.period = floor(spp + 0.5) * s->h;
+  double periods = floor(t_end / c.px.period + 0.5);
+  c.px.periods = (uint64_t)periods;
+  if (t_end > 0 && c.px.periods == 0) c.px.periods = 1;
+  if (c.px.pace == HK_PX_LOCKSTEP)
+    c.px.timeout = timeout > 0 ? timeout : 1.0;
+  else
+    c.in_timeout = timeout > 0 ? timeout : 0.1;
+  c.status_period = 1.0 / status_rate;
+  if (c.status_period < c.px.period) c.status_period = c.px.period;
+
+  struct sigaction sa;
+  memset(&sa, 0, sizeof sa);
+  sa.sa_handler = on_signal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, NULL);
+  sigaction(SIGTERM, &sa, NULL);
+
+  if (c.lcm)
+    fprintf(stderr, "hilkit run: %s on %s, channels %s{OUTPUTS,COMMAND,STATUS,DESC,PARAM,PARAM_ACK}, "
+                    "%s pacing, %g Hz I/O, h = %g s%s%s\n",
+            p->name, c.port.url[0] ? c.port.url : HK_LCM_DEFAULT_URL, c.port.prefix,
+            c.px.pace == HK_PX_LOCKSTEP ? "lockstep" : c.px.pace == HK_PX_AFAP ? "afap" : "realtime",
+            1.0 / c.px.period, s->h, c.log_path ? ", log " : "", c.log_path ? c.log_path : "");
+  hk_status st = hk_lcm_run(&R, s, &c);
+  const hk_px_exec *ex = &R.ex;
+  const hk_px_status *xs = &ex->st;
+  if (st != HK_OK && xs->periods == 0) {
+    fprintf(stderr, "hilkit run: %s: %s\n", hk_status_name(st), R.msg.text);
+    return st == HK_EINVAL ? 2 : 1;
+  }
+  printf("run: %s %s, %llu periods of %g s (%llu steps) to t = %.6g s\n", p->name, method,
+         (unsigned long long)xs->periods, c.px.period, (unsigned long long)s->n, hk_sys_time(s));
+  printf("TET per period: min %.4f ms, mean %.4f ms, p99 %.4f ms, max %.4f ms (period %.4g ms)\n",
+         ms((double)(ex->tet.n ? ex->tet.min_ns : 0)), ms(hk_px_hist_mean(&ex->tet)),
+         ms((double)hk_px_hist_quantile(&ex->tet, 0.99)),
+         ms((double)(ex->tet.n ? ex->tet.max_ns : 0)), c.px.period * 1e3);
+  if (c.px.pace == HK_PX_REALTIME)
+    printf("wake-up latency: p50 %.4f ms, p99 %.4f ms, max %.4f ms; overruns %llu, deadlines "
+           "skipped %llu, caught up %llu\n",
+           ms((double)hk_px_hist_quantile(&ex->wake, 0.5)),
+           ms((double)hk_px_hist_quantile(&ex->wake, 0.99)),
+           ms((double)(ex->wake.n ? ex->wake.max_ns : 0)), (unsigned long long)xs->overruns,
+           (unsigned long long)xs->skipped, (unsigned long long)xs->caught_up);
+  if (c.lcm) {
+    hk_lcm_port_counts pc = hk_lcm_port_get_counts(&R.port);
+    printf("commands: %llu taken", (unsigned long long)R.cmd_taken);
+    if (c.px.pace == HK_PX_LOCKSTEP)
+      printf(", lockstep misses %llu, stale %llu", (unsigned long long)xs->wd_misses,
+             (unsigned long long)xs->cmd_stale);
+    else
+      printf(", superseded %llu, watchdog events %llu (%llu periods on safe values)",
+             (unsigned long long)R.cmd_superseded, (unsigned long long)R.wd.events,
+             (unsigned long long)R.wd.stale_periods);
+    printf("; refused: short %llu, fingerprint %llu, count %llu, length %llu, NaN %llu, range "
+           "%llu, mailbox full %llu\n",
+           (unsigned long long)pc.short_, (unsigned long long)pc.fingerprint,
+           (unsigned long long)pc.count, (unsigned long long)pc.length,
+           (unsigned long long)pc.nan, (unsigned long long)pc.range,
+           (unsigned long long)pc.dropped);
+    printf("parameters: %llu applied, %llu refused here, %llu refused by the port\n",
+           (unsigned long long)R.param_applied, (unsigned long long)R.param_refused,
+           (unsigned long long)pc.param_bad);
+  }
+  if (c.log_path) {
+    hk_lcm_log_counts lc = hk_lcm_log_get_counts(&R.log);
+    printf("log: %s, %llu events, %llu bytes, %llu dropped, %llu write errors\n", c.log_path,
+           (unsigned long long)lc.written, (unsigned long long)lc.bytes,
+           (unsigned long long)lc.dropped, (unsigned long long)lc.write_errors);
+  }
+  printf("saturations %u; %s\n", s->st.saturations,
+         st == HK_OK ? "ok" : R.msg.text);
+  fflush(stdout);
+  return st == HK_OK ? 0 : 1;
+}
+
+#else
+
+int hk_live_available(void) { return 0; }
+
+int hk_live_run(const hk_plant *p, hk_system *s, const char *method, double t_end, int argc,
+                char **argv) {
+  (void)p, (void)s, (void)method, (void)t_end, (void)argc, (void)argv;
+  fprintf(stderr, "hilkit run: this build has no LCM port and no real-time runner (built for %s "
+                  "without liblcm); the live options need a host or aarch64-linux build\n",
+          HK_SCALAR_NAME);
+  return 2;
+}
+
+#endif
