@@ -1,0 +1,8 @@
+# External controllers of the servo plant, each its own process over liblcm (host builds only:
+# hk_lcm_types exists where liblcm does). pid_servo.py is the same controller in Python (run
+# with tools/pyenv.sh's interpreter and PYTHONPATH=${HK_LCM_PYTHONPATH}).
+if(NOT TARGET hk_lcm_types)
+  return()
+endif()
+add_executable(hk_pid_servo hk_pid_servo.c)
+target_link_libraries(hk_pid_servo PRIVATE hk_lcm_types hk_options m)
