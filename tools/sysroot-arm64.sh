@@ -73,8 +73,10 @@ apt_opts=(-q -o APT::Architecture=arm64 -o APT::Architectures=arm64
 echo "sysroot-arm64.sh: arm64 package lists from $(paste -sd, "$tmp/suites")" >&2
 apt-get "${apt_opts[@]}" update >"$tmp/update.log" 2>&1 ||
   { cat "$tmp/update.log" >&2; die "apt-get update of the arm64 lists failed"; }
-apt-cache "${apt_opts[@]}" show liblcm1 >/dev/null 2>&1 ||
-  die "the mirror serves no arm64 liblcm1 ($(paste -sd, "$tmp/suites"))"
+if ! apt-cache "${apt_opts[@]}" show liblcm1 >/dev/null 2>&1; then
+  grep -E '^(W|E|Err):' "$tmp/update.log" >&2 || true
+  die "no arm64 liblcm1 in the lists of $(paste -sd, "$tmp/suites") (mirror unreachable, or it serves no arm64)"
+fi
 
 # liblcm1's run-time closure, without what the cross toolchain provides
 pkgs=$(apt-cache "${apt_opts[@]}" depends --recurse --no-recommends --no-suggests --no-conflicts \
