@@ -298,8 +298,13 @@ hk_status hk_lcm_port_start(hk_lcm_port *p, const hk_lcm_port_config *cfg) {
       hk_msgf(&p->msg, "lcm_create(\"%.150s\") failed", c->url);
     return HK_ESTATE;
   }
-  if (!lcm_subscribe(p->lcm, p->ch_cmd, on_command, p) ||
-      !lcm_subscribe(p->lcm, p->ch_param, on_param, p)) {
+  /* liblcm drops (silently) what exceeds a subscription's queue, 30 messages by default: a
+   * burst of bad datagrams would push good commands out before our handler counts them */
+  lcm_subscription_t *sc = lcm_subscribe(p->lcm, p->ch_cmd, on_command, p);
+  lcm_subscription_t *sp = lcm_subscribe(p->lcm, p->ch_param, on_param, p);
+  if (sc) lcm_subscription_set_queue_capacity(sc, HK_LCM_RX_QUEUE);
+  if (sp) lcm_subscription_set_queue_capacity(sp, HK_LCM_RX_QUEUE);
+  if (!sc || !sp) {
     hk_msgf(&p->msg, "LCM port: lcm_subscribe failed");
     lcm_destroy(p->lcm);
     p->lcm = NULL;

@@ -32,6 +32,8 @@ typedef struct _lcm_t lcm_t;
 
 /** The default URL: UDP multicast that stays on this machine (ttl=0). */
 #define HK_LCM_DEFAULT_URL "udpm://239.255.76.67:7667?ttl=0"
+/** Messages liblcm may queue per subscription before it drops (its default is 30). */
+#define HK_LCM_RX_QUEUE 4096
 /** Capacity of the URL (NUL included). */
 #define HK_LCM_URL_LEN 256
 /** Capacity of the channel prefix (NUL included); channel names add at most 10 characters. */
