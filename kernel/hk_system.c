@@ -546,6 +546,21 @@ void hk_sys_restore(hk_system *s, const hk_sys_snap *snap) {
   outputs_at(s, s->x);
 }
 
+void hk_sys_ext_input_range(const hk_system *s, int e, double *lo, double *hi) {
+  *lo = -1e300;
+  *hi = 1e300;
+  int sig = s->ext_in_sig[e];
+  for (int i = 0; i < s->nm; i++) {
+    const hk_model_class *c = s->m[i].cls;
+    for (int k = 0; k < c->nu; k++)
+      if (s->u_src[s->m[i].u0 + k] == sig) {
+        double a = c->u[k].min * c->u[k].scale, b = c->u[k].max * c->u[k].scale;
+        if (a > *lo) *lo = a;
+        if (b < *hi) *hi = b;
+      }
+  }
+}
+
 hk_status hk_sys_param_request(hk_system *s, int p, double value) {
   if (!s->ready) FAIL(HK_ESTATE, "parameter change before finalize");
   if (p < 0 || p >= s->np) FAIL(HK_ENOTFOUND, "parameter index %d: the system has %d", p, s->np);

@@ -172,6 +172,9 @@ int hk_sys_find_output(const hk_system *s, const char *name);
 int hk_sys_find_state(const hk_system *s, const char *dotted);
 /** Index of signal "a.y" (a model output), or -1. */
 int hk_sys_find_signal(const hk_system *s, const char *dotted);
+/** SI range [lo, hi] external input e may take: the intersection of the metadata ranges of
+ *  the model inputs it feeds (+-1e300 when it feeds none). */
+void hk_sys_ext_input_range(const hk_system *s, int e, double *lo, double *hi);
 /** Index of parameter "a.p", or -1. */
 int hk_sys_find_param(const hk_system *s, const char *dotted);
 /** Dotted name of state i into buf. */

@@ -234,22 +234,6 @@ static void chan(char *dst, const char *prefix, const char *name) {
   snprintf(dst, HK_LCM_CHAN_LEN, "%s%s", prefix, name);
 }
 
-/* the model input limits an external input feeds (intersection, SI) */
-static void input_range(const hk_system *s, int e, double *lo, double *hi) {
-  *lo = -1e300;
-  *hi = 1e300;
-  int sig = s->ext_in_sig[e];
-  for (int i = 0; i < s->nm; i++) {
-    const hk_model_class *c = s->m[i].cls;
-    for (int k = 0; k < c->nu; k++)
-      if (s->u_src[s->m[i].u0 + k] == sig) {
-        double a = c->u[k].min * c->u[k].scale, b = c->u[k].max * c->u[k].scale;
-        if (a > *lo) *lo = a;
-        if (b < *hi) *hi = b;
-      }
-  }
-}
-
 static void make_desc(hk_lcm_runner *r) {
   hk_system *s = r->sys;
   hilkit_channel_desc_t *d = &r->desc;
@@ -345,7 +329,7 @@ hk_status hk_lcm_run(hk_lcm_runner *r, hk_system *s, const hk_lcm_run_config *cf
   }
   for (int e = 0; e < s->n_ext_in; e++) {
     double lo, hi;
-    input_range(s, e, &lo, &hi);
+    hk_sys_ext_input_range(s, e, &lo, &hi);
     if (!isfinite(c->safe[e]) || c->safe[e] < lo || c->safe[e] > hi) {
       hk_msgf(&r->msg, "run: safe value %g of input %s is outside its range [%g, %g]",
               c->safe[e], s->ext_in_name[e], lo, hi);
@@ -406,7 +390,7 @@ hk_status hk_lcm_run(hk_lcm_runner *r, hk_system *s, const hk_lcm_run_config *cf
   if (c->lcm) {
     hk_lcm_port_config pc = c->port;
     pc.n_in = (uint32_t)s->n_ext_in;
-    for (int e = 0; e < s->n_ext_in; e++) input_range(s, e, &pc.in_min[e], &pc.in_max[e]);
+    for (int e = 0; e < s->n_ext_in; e++) hk_sys_ext_input_range(s, e, &pc.in_min[e], &pc.in_max[e]);
     pc.h = s->h;
     pc.cmd = &r->cmd;
     pc.out = &r->out;

@@ -15,3 +15,32 @@ else()
     target_compile_definitions(test_p_lcmrun PRIVATE HK_HEAPWATCH)
   endif()
 endif()
+
+# the live options of hilkit run: every bad option or value refused with exit code 2 and a
+# message naming it; a provider liblcm cannot create refused with exit code 1 and the reason
+if(TARGET hilkit)
+  set(hk_sh ${PROJECT_SOURCE_DIR}/tests/p_lcmrun/expect_exit.sh)
+  foreach(case
+      "pace|2|--pace bogus: expected realtime, afap or lockstep|--pace;bogus"
+      "iorate|2|not a whole number of steps h|--io-rate;3000"
+      "iorate_range|2|--io-rate 0: expected a number in|--io-rate;0"
+      "safe_name|2|servo has no external input nope|--safe;nope=1"
+      "safe_range|2|safe value 1e[+]06 of input u_a is outside its range|--safe;u_a=1e6"
+      "prefix|2|only letters, digits and '_'|--prefix;bad-prefix"
+      "url|1|lcm_create[(].bogus://x.[)] failed|--url;bogus://x;--start-timeout;0"
+      "csv|2|a live run .* writes its log with --log|--lcm;--out;x.csv"
+      "log|2|cannot open ./nonexistent-dir/x.lcmlog.: No such file|--url;memq://;--log;/nonexistent-dir/x.lcmlog")
+    string(REPLACE "|" ";" f "${case}")
+    list(GET f 0 nm)
+    list(GET f 1 rc)
+    list(GET f 2 re)
+    list(SUBLIST f 3 -1 args)
+    string(REPLACE ";" "|" args "${args}")
+    string(REPLACE "|" ";" args "${args}")
+    add_test(NAME hilkit_live_${nm} COMMAND ${hk_sh} ${rc} "${re}" $<TARGET_FILE:hilkit> run servo
+      --t 0.01 ${args})
+  endforeach()
+  # a live run alone (memq://, no controller): the inputs sit on their safe values, it ends
+  add_test(NAME hilkit_live_alone COMMAND ${hk_sh} 0 "50 periods of 0.001 s" $<TARGET_FILE:hilkit>
+    run servo --t 0.05 --url memq:// --pace afap --start-timeout 0)
+endif()

@@ -22,6 +22,15 @@ int hk_live_is_option(const char *a) {
   return 0;
 }
 
+void hk_live_prefix(const char *plant, char *out, size_t cap) {
+  size_t k = 0;
+  for (const char *q = "HK_"; *q && k + 1 < cap; q++) out[k++] = *q;
+  for (const char *q = plant; *q && k + 2 < cap; q++)
+    out[k++] = (*q >= 'a' && *q <= 'z') ? (char)(*q - 'a' + 'A') : *q;
+  if (k + 1 < cap) out[k++] = '_';
+  out[k] = 0;
+}
+
 void hk_live_usage(FILE *f) {
   fprintf(f,
           "live run options (any of them runs the plant paced by the real-time executive):\n"
@@ -98,12 +107,7 @@ int hk_live_run(const hk_plant *p, hk_system *s, const char *method, double t_en
   c.px.lock_memory = 1;
   c.px.dma_latency = 1;
   c.px.catchup_max = 2;
-  snprintf(c.port.prefix, sizeof c.port.prefix, "HK_");
-  size_t k = 3;
-  for (const char *q = p->name; *q && k + 2 < sizeof c.port.prefix; q++, k++)
-    c.port.prefix[k] = (*q >= 'a' && *q <= 'z') ? (char)(*q - 'a' + 'A') : *q;
-  c.port.prefix[k++] = '_';
-  c.port.prefix[k] = 0;
+  hk_live_prefix(p->name, c.port.prefix, sizeof c.port.prefix);
   double rate = 1000, status_rate = 10, timeout = -1, v;
   int mlock = 1;
   for (int i = 0; i + 1 < argc; i += 2) {

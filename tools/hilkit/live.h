@@ -13,6 +13,9 @@ int hk_live_available(void);
 /** Whether argument a names an option of the live run (it then takes one value). */
 int hk_live_is_option(const char *a);
 
+/** The default channel prefix of a plant: "HK_" + its name in capitals + "_". */
+void hk_live_prefix(const char *plant, char *out, size_t cap);
+
 /** Print the live run's options. */
 void hk_live_usage(FILE *f);
 

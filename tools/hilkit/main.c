@@ -114,6 +114,37 @@ static void dotted(char *buf, size_t len, const char *model, const char *name) {
   snprintf(buf, len, "%s.%s", model, name);
 }
 
+/* the LCM channels of a live run (hilkit run PLANT --lcm), with the default prefix */
+static void describe_channels(const hk_plant *p, const hk_system *s) {
+  char pre[HK_MAX_NAME + 8];
+  hk_live_prefix(p->name, pre, sizeof pre);
+  printf("\nLCM channels of a live run (hilkit run %s --lcm; --prefix replaces %s), package hilkit"
+         " (ports/lcm/msg/*.lcm), values in SI:\n", p->name, pre);
+  printf("  %s%-10s outputs_t        plant -> controller, every I/O period: step, t, value[]:\n",
+         pre, "OUTPUTS");
+  for (int e = 0; e < s->n_ext_out; e++)
+    printf("      value[%d] %-16s [%s]\n", e, s->ext_out_name[e], s->sig_unit[s->ext_out_sig[e]]);
+  printf("  %s%-10s command_t        controller -> plant: step answered, value[] (out of range,"
+         " NaN or a wrong count: counted, dropped):\n", pre, "COMMAND");
+  for (int e = 0; e < s->n_ext_in; e++) {
+    double lo, hi;
+    hk_sys_ext_input_range(s, e, &lo, &hi);
+    printf("      value[%d] %-16s [%s] accepted in [%g, %g], safe value 0 (--safe)\n", e,
+           s->ext_in_name[e], s->sig_unit[s->ext_in_sig[e]], lo, hi);
+  }
+  printf("  %s%-10s status_t         plant ->, 10 Hz (--status-rate): TET, overruns, misses,"
+         " refusals, saturations, stale inputs\n", pre, "STATUS");
+  printf("  %s%-10s channel_desc_t   plant ->, at start and 1 Hz: signal names, units, step,"
+         " period, safe values\n", pre, "DESC");
+  printf("  %s%-10s param_request_t  -> plant: \"instance.param\" = value, swapped in at a step"
+         " boundary\n", pre, "PARAM");
+  printf("  %s%-10s param_ack_t      plant ->: status and the first step run with the value\n",
+         pre, "PARAM_ACK");
+  printf("  in the log only (--log): %sRUN run_info_t (plant, build, method, step, parameters and"
+         " inputs at start), %sINPUTS command_t (inputs as applied, step = the step they took"
+         " effect)\n", pre, pre);
+}
+
 static int cmd_describe(int argc, char **argv) {
   if (argc < 1) {
     fprintf(stderr, "hilkit describe: name a plant (hilkit list shows them)\n");
@@ -230,6 +261,7 @@ static int cmd_describe(int argc, char **argv) {
     source_of(s, s->ext_out_sig[e], src, sizeof src);
     printf("  %-24s <- %s [%s]\n", s->ext_out_name[e], src, s->sig_unit[s->ext_out_sig[e]]);
   }
+  describe_channels(p, s);
   return 0;
 }
 
