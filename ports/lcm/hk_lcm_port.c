@@ -4,6 +4,9 @@
 
 #include <lcm/lcm.h>
 #include <math.h>
+#include <poll.h>
+#include <sys/eventfd.h>
+#include <unistd.h>
 #include <stddef.h>
 #include <stdio.h>
 #include <string.h>
@@ -225,6 +228,7 @@ static void publish(hk_lcm_port *p, const hk_px_msg *q) {
 static void *io_main(void *arg) {
   hk_lcm_port *p = (hk_lcm_port *)arg;
   hk_px_msg q;
+  struct pollfd fds[2] = {{lcm_get_fileno(p->lcm), POLLIN, 0}, {p->wake_fd, POLLIN, 0}};
   while (!atomic_load_explicit(&p->stop, memory_order_acquire)) {
     /* at most one mailbox's worth per loop, so receiving is never starved */
     for (int i = 0; i < HK_PX_MBOX_CAP && hk_px_mbox_pop(p->cfg.out, &q); i++) publish(p, &q);
@@ -232,7 +236,14 @@ static void *io_main(void *arg) {
       publish_desc(p);
       p->desc_next = mono_ns() + (int64_t)p->cfg.desc_ms * 1000000;
     }
-    lcm_handle_timeout(p->lcm, p->cfg.poll_ms);
+    /* sleep until a datagram, a kick from the real-time side (hk_lcm_port_kick) or poll_ms */
+    fds[0].revents = fds[1].revents = 0;
+    int n = hk_px_mbox_count(p->cfg.out) > 0 ? 0 : poll(fds, 2, p->cfg.poll_ms);
+    if (n > 0 && (fds[1].revents & POLLIN)) {
+      uint64_t v;
+      if (read(p->wake_fd, &v, sizeof v) < 0) { /* EAGAIN: another loop took it */ }
+    }
+    if (n > 0 && (fds[0].revents & POLLIN)) lcm_handle(p->lcm); /* one message, ready */
     int want = 1;
     if (atomic_compare_exchange_strong(&p->call_state, &want, 2)) {
       p->call_fn(p->call_ctx, p->lcm);
@@ -241,6 +252,13 @@ static void *io_main(void *arg) {
     cinc(p, CI(loops));
   }
   return NULL;
+}
+
+void hk_lcm_port_kick(hk_lcm_port *p) {
+  uint64_t one = 1;
+  if (p->running && write(p->wake_fd, &one, sizeof one) < 0) {
+    /* EAGAIN: the counter is saturated, the I/O thread is awake anyway */
+  }
 }
 
 static int prefix_ok(const char *s) {
@@ -257,6 +275,7 @@ hk_status hk_lcm_port_start(hk_lcm_port *p, const hk_lcm_port_config *cfg) {
     return HK_ESTATE;
   }
   memset(p, 0, sizeof *p);
+  p->wake_fd = -1;
   p->cfg = *cfg;
   hk_lcm_port_config *c = &p->cfg;
   c->url[HK_LCM_URL_LEN - 1] = 0;
@@ -312,10 +331,21 @@ hk_status hk_lcm_port_start(hk_lcm_port *p, const hk_lcm_port_config *cfg) {
   }
   atomic_init(&p->stop, 0);
   atomic_init(&p->call_state, 0);
+  p->wake_fd = eventfd(0, EFD_NONBLOCK | EFD_CLOEXEC);
+  if (p->wake_fd < 0 || lcm_get_fileno(p->lcm) < 0) {
+    hk_msgf(&p->msg, "LCM port: eventfd or lcm_get_fileno failed");
+    if (p->wake_fd >= 0) close(p->wake_fd);
+    p->wake_fd = -1;
+    lcm_destroy(p->lcm);
+    p->lcm = NULL;
+    return HK_ESTATE;
+  }
   if (c->desc) publish_desc(p); /* at once, before the first outputs */
   p->desc_next = mono_ns() + (int64_t)c->desc_ms * 1000000;
   if (pthread_create(&p->thread, NULL, io_main, p) != 0) {
     hk_msgf(&p->msg, "LCM port: pthread_create failed");
+    close(p->wake_fd);
+    p->wake_fd = -1;
     lcm_destroy(p->lcm);
     p->lcm = NULL;
     return HK_ESTATE;
@@ -327,7 +357,10 @@ hk_status hk_lcm_port_start(hk_lcm_port *p, const hk_lcm_port_config *cfg) {
 void hk_lcm_port_stop(hk_lcm_port *p) {
   if (!p->running) return;
   atomic_store_explicit(&p->stop, 1, memory_order_release);
+  hk_lcm_port_kick(p);
   pthread_join(p->thread, NULL);
+  close(p->wake_fd);
+  p->wake_fd = -1;
   lcm_destroy(p->lcm); /* also frees the subscriptions */
   p->lcm = NULL;
   p->running = 0;

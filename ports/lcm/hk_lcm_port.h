@@ -14,8 +14,9 @@
  * name, NaN/Inf value, no resolver, param full) is answered at once on <prefix>PARAM_ACK. The port object holds all its storage;
  * after hk_lcm_port_start nothing of ours allocates (liblcm itself does, on the I/O thread).
  *
- * The real-time side never blocks: hk_px_mbox_push / _pop only. The I/O thread polls out every
- * loop, so an output waits at most cfg.poll_ms before it is published.
+ * The real-time side never blocks: hk_px_mbox_push / _pop, and hk_lcm_port_kick (a non-blocking
+ * eventfd write) so that the I/O thread, asleep in poll() on liblcm's socket and the eventfd,
+ * publishes at once; unkicked, an output waits at most cfg.poll_ms.
  */
 #ifndef HK_LCM_PORT_H
 #define HK_LCM_PORT_H
@@ -116,6 +117,7 @@ typedef struct hk_lcm_port {
   char ch_desc[HK_LCM_CHAN_LEN];
   int64_t desc_next;  /* CLOCK_MONOTONIC ns of the next DESC */
   lcm_t *lcm;
+  int wake_fd; /* eventfd: the real-time side's kick */
   pthread_t thread;
   int running;
   atomic_int stop;
@@ -146,6 +148,11 @@ void hk_lcm_port_config_default(hk_lcm_port_config *c);
 hk_status hk_lcm_port_start(hk_lcm_port *p, const hk_lcm_port_config *cfg);
 /** Stop the I/O thread, join it, destroy the lcm_t. Safe on a port that never started. */
 void hk_lcm_port_stop(hk_lcm_port *p);
+
+/** Real-time side, after pushing into cfg.out: wake the I/O thread at once (one non-blocking
+ *  eventfd write; async-signal-safe). Without it the I/O thread finds the message within
+ *  cfg.poll_ms. */
+void hk_lcm_port_kick(hk_lcm_port *p);
 
 /** Counters so far (a snapshot, each counter read atomically). */
 hk_lcm_port_counts hk_lcm_port_get_counts(const hk_lcm_port *p);

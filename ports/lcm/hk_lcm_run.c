@@ -130,7 +130,7 @@ static void handle_param(hk_lcm_runner *r) {
   }
   hk_px_msg a;
   hk_lcm_ack_pack(&a, id, code, applied, text);
-  if (r->port_on) hk_px_mbox_push(&r->out, &a);
+  if (r->port_on && hk_px_mbox_push(&r->out, &a)) hk_lcm_port_kick(&r->port);
   if (r->logging) {
     size_t k = 0;
     for (; text[k] && k + 1 < sizeof r->ack_text; k++) r->ack_text[k] = text[k];
@@ -144,7 +144,7 @@ static void handle_param(hk_lcm_runner *r) {
 static void status(hk_lcm_runner *r) {
   uint32_t mask = r->cfg.px.pace == HK_PX_LOCKSTEP ? r->stale_mask : r->wd.mask;
   hk_lcm_status_pack(&r->m, &r->ex, r->sys->st.saturations, mask);
-  if (r->port_on) hk_px_mbox_push(&r->out, &r->m);
+  if (r->port_on && hk_px_mbox_push(&r->out, &r->m)) hk_lcm_port_kick(&r->port);
   if (r->logging) {
     hk_lcm_port_counts c;
     if (r->port_on)
@@ -194,7 +194,7 @@ static void publish(void *ctx, const hk_px_msg *out) {
   if (r->port_on) {
     r->m = *out;
     r->m.flags = HK_LCM_OUT_OUTPUTS;
-    hk_px_mbox_push(&r->out, &r->m);
+    if (hk_px_mbox_push(&r->out, &r->m)) hk_lcm_port_kick(&r->port);
   }
   if (r->logging) {
     hilkit_outputs_t *o = &r->eo;
