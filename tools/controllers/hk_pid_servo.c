@@ -3,7 +3,8 @@
  * outputs_t of `hilkit run servo --lcm` with one command_t (motor voltage u_a).
  *
  *   hk_pid_servo [--url URL] [--prefix P] [--kp KP] [--ki KI] [--kd KD] [--tf S] [--umax V]
- *                [--iband RAD] [--idead RAD] [--ref PROFILE] [--settle S] [--t S] [--idle S] [--drop-step N] [--quiet]
+ *                [--iband RAD] [--idead RAD] [--ref PROFILE] [--settle S] [--t S] [--idle S]
+ *                [--drop-step N] [--quiet]
  *
  * PROFILE: step[:AMP[:T0]] (default step:1:0.1, a step to AMP rad at plant time T0) or
  * square[:AMP[:PERIOD[:T0]]] (0 before T0, then +AMP for half a period, -AMP for the other).
@@ -237,7 +238,8 @@ static void on_desc(const lcm_recv_buf_t *rb, const char *ch, void *user) {
 static void usage(FILE *f) {
   fprintf(f,
           "usage: hk_pid_servo [--url URL] [--prefix P] [--kp KP] [--ki KI] [--kd KD] [--tf S]\n"
-          "                    [--umax V] [--iband RAD] [--idead RAD] [--ref step[:AMP[:T0]] | square[:AMP[:PERIOD[:T0]]]]\n"
+          "                    [--umax V] [--iband RAD] [--idead RAD]\n"
+          "                    [--ref step[:AMP[:T0]] | square[:AMP[:PERIOD[:T0]]]]\n"
           "                    [--settle S] [--t S] [--idle S] [--drop-step N] [--quiet]\n");
 }
 
