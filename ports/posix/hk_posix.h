@@ -179,6 +179,7 @@ typedef struct hk_px_exec {
   hk_px_status st;
   hk_px_hist tet;   /**< execution time per period (the lockstep wait excluded) */
   hk_px_hist wake;  /**< real time: wake-up latency behind the deadline */
+  hk_px_hist rtt;   /**< lockstep: outputs published to their command taken (round trip) */
   hk_px_msg out;    /**< outputs being published */
   hk_px_msg cmd;    /**< the command last taken */
   int got;          /**< HK_PX_GOT_* */

@@ -59,6 +59,7 @@ void hk_px_clear_stats(hk_px_exec *ex) {
   memset(&ex->st, 0, sizeof ex->st);
   hk_px_hist_init(&ex->tet, HIST_BIN_NS);
   hk_px_hist_init(&ex->wake, HIST_BIN_NS);
+  hk_px_hist_init(&ex->rtt, HIST_BIN_NS);
 }
 
 #define FAIL(st, ...)                    \
@@ -257,7 +258,10 @@ static int64_t period(hk_px_exec *ex, int *quit, hk_status *st) {
     hk_px_outputs(ex, &ex->out);
     if (c->publish) c->publish(c->ctx, &ex->out);
   }
-  if (c->pace == HK_PX_LOCKSTEP) waited = lockstep_wait(ex, ex->out.step);
+  if (c->pace == HK_PX_LOCKSTEP) {
+    waited = lockstep_wait(ex, ex->out.step);
+    hk_px_hist_add(&ex->rtt, waited);
+  }
   if (c->post && c->post(c->ctx, ex) != 0) *quit = 1;
   *st = hk_sys_step2(s);
   for (uint32_t k = 1; k < ex->steps_per_period && *st == HK_OK; k++) *st = hk_sys_step(s);

@@ -240,6 +240,11 @@ int hk_live_run(const hk_plant *p, hk_system *s, const char *method, double t_en
            ms((double)hk_px_hist_quantile(&ex->wake, 0.99)),
            ms((double)(ex->wake.n ? ex->wake.max_ns : 0)), (unsigned long long)xs->overruns,
            (unsigned long long)xs->skipped, (unsigned long long)xs->caught_up);
+  if (c.px.pace == HK_PX_LOCKSTEP && ex->rtt.n)
+    printf("lockstep round trip (outputs handed to the port until their command is taken): p50 "
+           "%.4f ms, p99 %.4f ms, max %.4f ms\n",
+           ms((double)hk_px_hist_quantile(&ex->rtt, 0.5)),
+           ms((double)hk_px_hist_quantile(&ex->rtt, 0.99)), ms((double)ex->rtt.max_ns));
   if (c.lcm) {
     hk_lcm_port_counts pc = hk_lcm_port_get_counts(&R.port);
     printf("commands: %llu taken", (unsigned long long)R.cmd_taken);
