@@ -350,7 +350,10 @@ static void test_close_while_putting(void **state) {
     atomic_store(&CP_OK, 0);
     pthread_t th;
     assert_int_equal(pthread_create(&th, NULL, cp_producer, NULL), 0);
-    sleep_us(20000 + 7000 * round);
+    /* close once the producer is under way (at least 100 * (round + 1) queued) */
+    double t0 = now_s();
+    while (atomic_load(&CP_OK) < 100u * (uint64_t)(round + 1) && now_s() - t0 < 30.0)
+      sleep_us(1000);
     hk_lcm_log_close(&LG);
     sleep_us(2000);
     atomic_store(&CP_RUN, 0);
@@ -358,7 +361,7 @@ static void test_close_while_putting(void **state) {
     hk_lcm_log_counts c = hk_lcm_log_get_counts(&LG);
     uint64_t ok = atomic_load(&CP_OK);
     assert_int_equal(atomic_load(&CP_BAD), 0);
-    assert_true(ok > 0);
+    assert_true(ok >= 100u * (uint64_t)(round + 1));
     assert_int_equal(c.put, ok);
     assert_int_equal(c.written, ok);
     int clean = 0;

@@ -18,6 +18,9 @@
 #include "lcmlog_common.h"
 
 #define URL "udpm://239.255.76.67:7701?ttl=0"
+/* the subscriber's: a kernel receive buffer for the whole replay (capped at net.core.rmem_max),
+ * so a subscriber descheduled on a loaded machine loses nothing */
+#define SUB_URL URL "&recv_buf_size=4194304"
 #define N 400u
 #define MAXLEN 4096u
 #define WAIT_S 5.0
@@ -61,9 +64,9 @@ static void test_logplayer_replays_every_event(void **state) {
   hk_lcm_log_close(&LG);
   assert_int_equal(hk_lcm_log_get_counts(&LG).written, N);
 
-  lcm_t *lcm = lcm_create(URL);
+  lcm_t *lcm = lcm_create(SUB_URL);
   if (!lcm) {
-    print_error("lcm_create(%s) failed: no multicast route (run through hk_netns.sh)\n", URL);
+    print_error("lcm_create(%s) failed: no multicast route (run through hk_netns.sh)\n", SUB_URL);
     fail();
   }
   assert_non_null(lcm_subscribe(lcm, ".*", on_event, NULL));
