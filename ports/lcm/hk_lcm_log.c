@@ -4,6 +4,7 @@
 
 #include <errno.h>
 #include <fcntl.h>
+#include <signal.h>
 #include <string.h>
 #include <time.h>
 #include <unistd.h>
@@ -199,7 +200,13 @@ hk_status hk_lcm_log_open(hk_lcm_log *lg, const char *path) {
   lg->eventnum = 0;
   lg->file_off = 0;
   lg->fd = fd;
+  /* the writer blocks every signal (it inherits the mask): the process's signals go to the
+   * threads that handle them, and a FIFO or socket without reader gives EPIPE, not SIGPIPE */
+  sigset_t all, old;
+  sigfillset(&all);
+  pthread_sigmask(SIG_SETMASK, &all, &old);
   int e = pthread_create(&lg->thread, NULL, writer, lg);
+  pthread_sigmask(SIG_SETMASK, &old, NULL);
   if (e != 0) {
     close(fd);
     hk_msgf(&lg->msg, "LCM log: pthread_create failed: %s", strerror(e));

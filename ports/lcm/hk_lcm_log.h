@@ -21,7 +21,8 @@
  * killed can end in one torn event, which LCM's reader returns no event for; see
  * tests/p_lcmlog). Queued events reach the file within a poll period (a few ms), so SIGKILL
  * loses at most what was queued in that time. No stdio and no heap on the writer either; no
- * fsync: the page cache survives a killed process, not a lost machine.
+ * fsync: the page cache survives a killed process, not a lost machine. The writer blocks all
+ * signals, so a path without a reader (FIFO) gives a write error, not SIGPIPE.
  *
  * All storage (ring and staging buffer, about 2 * HK_LCM_LOG_RING bytes) is inside hk_lcm_log:
  * give it static storage.
