@@ -8,6 +8,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/deps.sh
+bash tools/pyenv.sh >/dev/null # LCM's Python bindings for the Python controller and log tests
 start=$(date +%s)
 host=(double float fixed sanitize sanitize-fixed)
 targets=(aarch64-linux armhf-linux cortex-m4f cortex-m0 cortex-m0-double)

@@ -144,6 +144,11 @@ static void handle_param(hk_lcm_runner *r) {
 static void status(hk_lcm_runner *r) {
   uint32_t mask = r->cfg.px.pace == HK_PX_LOCKSTEP ? r->stale_mask : r->wd.mask;
   hk_lcm_status_pack(&r->m, &r->ex, r->sys->st.saturations, mask);
+  if (r->cfg.px.pace != HK_PX_LOCKSTEP) {
+    /* free-running, the runner takes the commands and its watchdog declares the silences */
+    r->m.v[HK_LCM_ST_CMD_OK] = (double)r->cmd_taken;
+    r->m.v[HK_LCM_ST_WD_MISSES] = (double)r->wd.events;
+  }
   if (r->port_on && hk_px_mbox_push(&r->out, &r->m)) hk_lcm_port_kick(&r->port);
   if (r->logging) {
     hk_lcm_port_counts c;

@@ -37,10 +37,37 @@ if(TARGET hilkit)
     list(SUBLIST f 3 -1 args)
     string(REPLACE ";" "|" args "${args}")
     string(REPLACE "|" ";" args "${args}")
-    add_test(NAME hilkit_live_${nm} COMMAND ${hk_sh} ${rc} "${re}" $<TARGET_FILE:hilkit> run servo
+    add_test(NAME hilkit_live_${nm} COMMAND ${hk_sh} ${rc} "${re}"
+      ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:hilkit> run servo
       --t 0.01 ${args})
   endforeach()
   # a live run alone (memq://, no controller): the inputs sit on their safe values, it ends
-  add_test(NAME hilkit_live_alone COMMAND ${hk_sh} 0 "50 periods of 0.001 s" $<TARGET_FILE:hilkit>
+  add_test(NAME hilkit_live_alone COMMAND ${hk_sh} 0 "50 periods of 0.001 s"
+    ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:hilkit>
     run servo --t 0.05 --url memq:// --pace afap --start-timeout 0)
+endif()
+
+# the logs of real hilkit processes read by LCM's own tools: lcm-logplayer into the plant's
+# decoder, SIGKILL and SIGTERM, LCM's Python EventLog (host double builds, natively)
+find_program(HK_LCM_LOGPLAYER lcm-logplayer DOC "lcm-logplayer (Debian: liblcm-bin)")
+if(TARGET hilkit AND HK_LCM_LOGPLAYER AND NOT CMAKE_CROSSCOMPILING AND HK_SCALAR STREQUAL "double")
+  set(HK_PYENV ${PROJECT_SOURCE_DIR}/build/pyenv CACHE PATH "Python venv with LCM's bindings (tools/pyenv.sh)")
+  add_executable(test_p_lcmrun_logs test_p_lcmrun_logs.c)
+  target_link_libraries(test_p_lcmrun_logs PRIVATE hk_lcm_types hk_testutil hk_options
+    ${CMOCKA_LIBRARIES} m)
+  target_include_directories(test_p_lcmrun_logs PRIVATE ${CMOCKA_INCLUDE_DIRS})
+  add_dependencies(test_p_lcmrun_logs hilkit hk_lcm_py)
+  set(env CMOCKA_MESSAGE_OUTPUT=stdout HK_HILKIT=$<TARGET_FILE:hilkit>
+    HK_LOGPLAYER=${HK_LCM_LOGPLAYER} HK_PYTHONPATH=${HK_LCM_PYTHONPATH}
+    HK_READ_LOG=${CMAKE_CURRENT_SOURCE_DIR}/read_log.py HK_WORK=${CMAKE_CURRENT_BINARY_DIR})
+  set(netns ${PROJECT_SOURCE_DIR}/tests/support/hk_netns.sh)
+  foreach(c replay sigkill sigterm)
+    add_test(NAME test_p_lcmrun_logs_${c} COMMAND ${netns} $<TARGET_FILE:test_p_lcmrun_logs> ${c})
+    set_tests_properties(test_p_lcmrun_logs_${c} PROPERTIES ENVIRONMENT "${env}" TIMEOUT 120)
+  endforeach()
+  if(EXISTS ${HK_PYENV}/bin/python OR "$ENV{CI}" STREQUAL "true")
+    add_test(NAME test_p_lcmrun_logs_python COMMAND bash
+      ${PROJECT_SOURCE_DIR}/tests/p_ctl/with_pyenv.sh ${HK_PYENV} $<TARGET_FILE:test_p_lcmrun_logs> python)
+    set_tests_properties(test_p_lcmrun_logs_python PROPERTIES ENVIRONMENT "${env}" TIMEOUT 120)
+  endif()
 endif()
