@@ -11,6 +11,8 @@
  * - a torn tail: a log cut at every byte offset gives exactly its whole events and then the
  *   end, so an event torn by a kill inside write(2) is never reported as an event;
  * - close while the producer is still putting: every event put is written, later ones dropped;
+ * - write errors (/dev/full): counted, their events counted lost, put == written + lost; a
+ *   batch written in part (a file size limit) is cut back, so the file ends on a whole event;
  * - refusals: unopenable path (named with strerror), double open, bad channel or data, put on
  *   a log never opened, close idempotent, reopen truncating.
  * Builds: double (the writer has no scalar code). */
@@ -19,6 +21,7 @@
 #include <fcntl.h>
 #include <pthread.h>
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 
@@ -447,6 +450,97 @@ static void test_refusals(void **state) {
   unlink(path);
 }
 
+/* ---- write errors ---- */
+
+static void test_write_errors(void **state) {
+  (void)state;
+  /* /dev/full: every write(2) fails with ENOSPC */
+  if (access("/dev/full", W_OK) != 0) skip();
+  assert_int_equal(hk_lcm_log_open(&LG, "/dev/full"), HK_OK);
+  for (uint64_t i = 0; i < 50; i++) {
+    assert_int_equal(EV_PUT(&LG, i, 1000u), 1);
+    if (i % 10u == 9u) sleep_us(5000);
+  }
+  hk_lcm_log_close(&LG);
+  hk_lcm_log_counts c = hk_lcm_log_get_counts(&LG);
+  printf("write errors: %llu put, %llu written, %llu lost in %llu failed writes\n",
+         (unsigned long long)c.put, (unsigned long long)c.written, (unsigned long long)c.lost,
+         (unsigned long long)c.write_errors);
+  assert_int_equal(c.put, 50);
+  assert_int_equal(c.written, 0);
+  assert_int_equal(c.bytes, 0);
+  assert_int_equal(c.lost, 50);
+  assert_true(c.write_errors >= 1 && c.write_errors <= 50);
+}
+
+/* a file size limit: the batch that crosses it is written in part (then EFBIG); the writer cuts
+ * the file back to its last whole batch, so the file ends on a whole event */
+#define FS_LIMIT 20000
+
+static void test_partial_write_cut_back(void **state) {
+  (void)state;
+  char path[256];
+  tmp_path(path, sizeof path, "fsize.lcmlog");
+  unlink(path);
+  fflush(NULL);
+  pid_t pid = fork();
+  assert_true(pid >= 0);
+  if (pid == 0) {
+    /* the child: the limit is per process; the writer blocks SIGXFSZ, so write(2) returns */
+    struct rlimit rl = {FS_LIMIT, FS_LIMIT};
+    if (setrlimit(RLIMIT_FSIZE, &rl) != 0) _exit(2);
+    if (hk_lcm_log_open(&LG, path) != HK_OK) _exit(3);
+    for (uint64_t i = 0; i < 200; i++) {
+      if (!EV_PUT(&LG, i, 1500u)) _exit(4);
+      if (i % 4u == 3u) sleep_us(3000); /* batches of a few events */
+    }
+    hk_lcm_log_close(&LG);
+    hk_lcm_log_counts c = hk_lcm_log_get_counts(&LG);
+    printf("partial write: %llu put, %llu written (%llu B), %llu lost in %llu failed writes\n",
+           (unsigned long long)c.put, (unsigned long long)c.written,
+           (unsigned long long)c.bytes, (unsigned long long)c.lost,
+           (unsigned long long)c.write_errors);
+    fflush(stdout);
+    _exit(c.put == 200 && c.written + c.lost == c.put && c.written > 0 && c.write_errors > 0
+              ? 0 : 5);
+  }
+  int status = 0;
+  assert_int_equal(waitpid(pid, &status, 0), pid);
+  assert_true(WIFEXITED(status));
+  assert_int_equal(WEXITSTATUS(status), 0);
+  long size = file_size(path);
+  assert_true(size > 0 && size <= FS_LIMIT);
+  /* lost events take no number: the file's events are numbered 0, 1, ... and are a
+   * subsequence of those put, each identified by its timestamp */
+  lcm_eventlog_t *l = lcm_eventlog_create(path, "r");
+  assert_non_null(l);
+  uint64_t n = 0, next = 0;
+  long whole = 0;
+  lcm_eventlog_event_t *e;
+  while ((e = lcm_eventlog_read_next_event(l)) != NULL) {
+    uint64_t i = (uint64_t)((e->timestamp - EV_TS0) / 1000);
+    int ok = e->eventnum == (int64_t)n && i >= next && i < 200 && e->timestamp == ev_ts(i) &&
+             ev_check(e, i, ev_len(i, 1500u)) == 0;
+    whole += (long)HK_LCM_LOG_EVENT_HDR + e->channellen + e->datalen;
+    lcm_eventlog_free_event(e);
+    if (!ok) {
+      print_error("event %llu (number %lld, index %llu) is not what was put\n",
+                  (unsigned long long)n, (long long)e->eventnum, (unsigned long long)i);
+      lcm_eventlog_destroy(l);
+      fail();
+    }
+    next = i + 1;
+    n++;
+  }
+  int clean = feof(l->f) && ftello(l->f) == size;
+  lcm_eventlog_destroy(l);
+  assert_true(clean);
+  printf("partial write: the file holds %llu whole events, %ld B of %ld B (limit %d B)\n",
+         (unsigned long long)n, whole, size, FS_LIMIT);
+  assert_int_equal(size, whole);
+  unlink(path);
+}
+
 int main(void) {
   ev_init();
   const struct CMUnitTest tests[] = {
@@ -457,6 +551,8 @@ int main(void) {
       cmocka_unit_test(test_torn_tail),
       cmocka_unit_test(test_close_while_putting),
       cmocka_unit_test(test_refusals),
+      cmocka_unit_test(test_write_errors),
+      cmocka_unit_test(test_partial_write_cut_back),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
