@@ -226,16 +226,22 @@ static void test_drops_stalled_writer(void **state) {
 
 /* ---- SIGKILL ---- */
 
+/* a fresh file name, and a forked child (0 in the child, which must _exit) */
+static pid_t fork_with(char *path, size_t cap, const char *name) {
+  tmp_path(path, cap, name);
+  unlink(path);
+  fflush(NULL);
+  pid_t pid = fork();
+  assert_true(pid >= 0);
+  return pid;
+}
+
 #define KILL_MAX 2048u
 
 static void test_sigkill(void **state) {
   (void)state;
   char path[256];
-  tmp_path(path, sizeof path, "kill.lcmlog");
-  unlink(path);
-  fflush(NULL);
-  pid_t pid = fork();
-  assert_true(pid >= 0);
+  pid_t pid = fork_with(path, sizeof path, "kill.lcmlog");
   if (pid == 0) {
     /* the child: puts for 30 s unless killed; never returns into CMocka */
     if (hk_lcm_log_open(&LG, path) != HK_OK) _exit(2);
@@ -480,11 +486,7 @@ static void test_write_errors(void **state) {
 static void test_partial_write_cut_back(void **state) {
   (void)state;
   char path[256];
-  tmp_path(path, sizeof path, "fsize.lcmlog");
-  unlink(path);
-  fflush(NULL);
-  pid_t pid = fork();
-  assert_true(pid >= 0);
+  pid_t pid = fork_with(path, sizeof path, "fsize.lcmlog");
   if (pid == 0) {
     /* the child: the limit is per process; the writer blocks SIGXFSZ, so write(2) returns */
     struct rlimit rl = {FS_LIMIT, FS_LIMIT};
