@@ -1,9 +1,8 @@
 # The LCM event-log writer (ports/lcm/hk_lcm_log.h), every log read back by liblcm's own reader
 # or replayed by lcm-logplayer: round trip, drops counted exactly, a SIGKILLed writer, a torn
 # tail, close during puts, write errors and a partial write cut back, refusals; lcm-logplayer
-# onto a bus in a network namespace of its
-# own (tests/support/hk_netns.sh); no heap in put. Host builds only; the writer has no scalar
-# code, so the double build alone.
+# onto a bus in a network namespace of its own (tests/support/hk_netns.sh); no heap in put or
+# in the writer. Host builds only; the writer has no scalar code, so the double build alone.
 if(NOT TARGET hk_lcm_log)
   return()
 endif()
