@@ -22,7 +22,8 @@ if(HK_SCALAR STREQUAL "double")
   target_include_directories(test_p_lcmlog_play PRIVATE ${CMOCKA_INCLUDE_DIRS})
   target_compile_definitions(test_p_lcmlog_play PRIVATE HK_LCM_LOGPLAYER="${HK_LCM_LOGPLAYER}")
   add_test(NAME test_p_lcmlog_play
-    COMMAND ${PROJECT_SOURCE_DIR}/tests/support/hk_netns.sh $<TARGET_FILE:test_p_lcmlog_play>)
+    COMMAND ${PROJECT_SOURCE_DIR}/tests/support/hk_netns.sh ${CMAKE_CROSSCOMPILING_EMULATOR}
+      $<TARGET_FILE:test_p_lcmlog_play>)
   set_tests_properties(test_p_lcmlog_play PROPERTIES ENVIRONMENT "CMOCKA_MESSAGE_OUTPUT=stdout"
     TIMEOUT 600)
 endif()

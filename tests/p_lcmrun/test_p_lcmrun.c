@@ -160,7 +160,71 @@ static void disarm(void *ctx) {
 
 /* ---- the log, read with liblcm's reader ---- */
 
+/* what a re-simulation needs, collected from the log */
+typedef struct rec {
+  char method[32];
+  double h, period;
+  int np;
+  char pname[HK_MAX_PARAMS][2 * HK_MAX_NAME + 2];
+  double pval[HK_MAX_PARAMS];
+  int n_in;
+  uint64_t in_step[2 * NPER + 2];
+  double in_val[2 * NPER + 2];
+  char par_name[2 * HK_MAX_NAME + 2];
+  double par_val;
+  int64_t par_applied;
+  double out[NPER][HILKIT_OUTPUTS_T_MAX_VALUES];
+  int n_out;
+} rec;
+static rec REC;
+static hk_system sys2;
+
+/* rebuild the plant from the log's run info alone and replay its inputs and parameter change at
+ * the logged steps, period by period as the executive does (step1, inputs, step2, N-1 steps):
+ * every logged output must come back bit for bit */
+static void resimulate(const rec *r) {
+  int m = hk_method_find(r->method);
+  assert_true(m >= 0);
+  assert_int_equal(hk_plant_setup(&hk_plant_servo, &sys2, (hk_method)m, r->h, NULL, HK_GUARD_STOP),
+                   HK_OK);
+  assert_int_equal(sys2.np, r->np);
+  for (int p = 0; p < r->np; p++) {
+    int q = hk_sys_find_param(&sys2, r->pname[p]);
+    assert_int_equal(q, p);
+    if (sys2.p[q] != r->pval[p]) assert_int_equal(hk_sys_set_param(&sys2, q, r->pval[p]), HK_OK);
+  }
+  static hk_px_exec ex2; /* only for hk_px_apply / hk_px_outputs: the SI conversions */
+  ex2.sys = &sys2;
+  hk_px_msg in, out;
+  memset(&in, 0, sizeof in);
+  in.n = (uint32_t)r->n_in;
+  int k = 0, spp = (int)(r->period / r->h + 0.5);
+  for (int per = 0; per < NPER; per++) {
+    uint64_t n = sys2.n;
+    assert_int_equal(hk_sys_step1(&sys2), HK_OK);
+    hk_px_outputs(&ex2, &out);
+    for (int j = 0; j < r->n_out; j++)
+      if (memcmp(&out.v[j], &r->out[per][j], sizeof(double)) != 0)
+        fail_msg("re-simulation diverges at step %llu, output %d: %.17g logged, %.17g again",
+                 (unsigned long long)n, j, r->out[per][j], out.v[j]);
+    while (k < 2 * NPER + 2 && r->in_step[k] == n) {
+      in.v[0] = r->in_val[k++];
+      hk_px_apply(&ex2, &in);
+    }
+    if (r->par_applied == (int64_t)n + 1)
+      assert_int_equal(hk_sys_param_request(&sys2, hk_sys_find_param(&sys2, r->par_name),
+                                            r->par_val), HK_OK);
+    assert_int_equal(hk_sys_step2(&sys2), HK_OK);
+    for (int j = 1; j < spp; j++) assert_int_equal(hk_sys_step(&sys2), HK_OK);
+  }
+  assert_int_equal(sys2.st.param_swaps, 1);
+  printf("re-simulated %d periods from the log alone: every output bit for bit\n", NPER);
+}
+
 static void check_log(void) {
+  rec *rr = &REC;
+  memset(rr, 0, sizeof *rr);
+  for (int k = 0; k < 2 * NPER + 2; k++) rr->in_step[k] = UINT64_MAX;
   lcm_eventlog_t *lg = lcm_eventlog_create(LOG_PATH, "r");
   assert_non_null(lg);
   lcm_eventlog_event_t *ev;
@@ -185,6 +249,15 @@ static void check_log(void) {
       assert_int_equal(ri.n_in, 1);
       assert_string_equal(ri.in_name[0], "u_a");
       assert_true(ri.in_value[0] == 0.0); /* the safe value, before any command */
+      snprintf(rr->method, sizeof rr->method, "%s", ri.method);
+      rr->h = ri.h;
+      rr->period = ri.period;
+      rr->np = ri.n_param;
+      for (int p = 0; p < ri.n_param && p < HK_MAX_PARAMS; p++) {
+        snprintf(rr->pname[p], sizeof rr->pname[p], "%s", ri.param_name[p]);
+        rr->pval[p] = ri.param_value[p];
+      }
+      rr->n_in = ri.n_in;
       hilkit_run_info_t_decode_cleanup(&ri);
     } else if (!strcmp(ev->channel, "HK_T_OUTPUTS")) {
       hilkit_outputs_t o;
@@ -193,12 +266,18 @@ static void check_log(void) {
       last_out = o.step;
       /* what the controller received, bit for bit */
       assert_memory_equal(&o.value[0], &C.theta[outs], sizeof(double));
+      if (outs < NPER) memcpy(rr->out[outs], o.value, sizeof(double) * (size_t)o.n);
+      rr->n_out = o.n;
       outs++;
     } else if (!strcmp(ev->channel, "HK_T_INPUTS")) {
       hilkit_command_t m;
       assert_true(hk_lcm_decode_command(ev->data, (int)ev->datalen, &m) > 0);
       /* after the initial record, each input takes effect at the step of its outputs */
       if (ins > 0) assert_int_equal(m.step, last_out);
+      if (ins < 2 * NPER + 2) {
+        rr->in_step[ins] = (uint64_t)m.step;
+        rr->in_val[ins] = m.value[0];
+      }
       ins++;
     } else if (!strcmp(ev->channel, "HK_T_COMMAND")) {
       cmds++;
@@ -207,9 +286,15 @@ static void check_log(void) {
       assert_true(hilkit_param_request_t_decode(ev->data, 0, (int)ev->datalen, &q) > 0);
       assert_string_equal(q.name, "motor.R_a");
       assert_true(q.value == 1.2);
+      snprintf(rr->par_name, sizeof rr->par_name, "%s", q.name);
+      rr->par_val = q.value;
       hilkit_param_request_t_decode_cleanup(&q);
       params++;
     } else if (!strcmp(ev->channel, "HK_T_PARAM_ACK")) {
+      hilkit_param_ack_t a;
+      assert_true(hilkit_param_ack_t_decode(ev->data, 0, (int)ev->datalen, &a) > 0);
+      if (a.status == HILKIT_PARAM_ACK_T_OK) rr->par_applied = a.applied_step;
+      hilkit_param_ack_t_decode_cleanup(&a);
       acks++;
     } else if (!strcmp(ev->channel, "HK_T_STATUS")) {
       assert_true(hilkit_status_t_decode(ev->data, 0, (int)ev->datalen, &st_last) > 0);
@@ -231,6 +316,7 @@ static void check_log(void) {
   assert_int_equal(st_last.wd_misses, 0);
   assert_int_equal(st_last.rx_malformed, C.n_short + C.n_foreign + C.n_count);
   assert_int_equal(st_last.rx_out_of_range, C.n_nan + C.n_range);
+  resimulate(rr);
 }
 
 static void test_lockstep_with_bad_peer(void **state) {
