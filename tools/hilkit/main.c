@@ -301,10 +301,6 @@ static int cmd_run(int argc, char **argv) {
   int nset = 0;
   for (int i = 1; i < argc; i++) {
     const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
-    if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
-      usage(stdout);
-      return 0;
-    }
     if (hk_live_is_option(a)) {
       if (nlive + 2 > MAX_LIVE) {
         fprintf(stderr, "hilkit run: too many options\n");
@@ -477,6 +473,12 @@ int main(int argc, char **argv) {
     usage(argc < 2 ? stderr : stdout);
     return argc < 2 ? 2 : 0;
   }
+  /* hilkit CMD --help: the same text for every command */
+  for (int i = 2; i < argc; i++)
+    if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
+      usage(stdout);
+      return 0;
+    }
   if (!strcmp(argv[1], "run")) return cmd_run(argc - 2, argv + 2);
   if (!strcmp(argv[1], "list")) return cmd_list();
   if (!strcmp(argv[1], "describe")) return cmd_describe(argc - 2, argv + 2);
