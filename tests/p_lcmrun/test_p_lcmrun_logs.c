@@ -106,10 +106,11 @@ static void read_log(const char *file, logsum *s) {
          s->first, s->last);
 }
 
-/* a run without a controller (inputs on their safe values), as fast as possible, on memq:// */
-static void make_log(const char *file, const char *t) {
-  char *argv[] = {(char *)env("HK_HILKIT"), "run", "servo", "--url", "memq://", "--pace", "afap",
-                  "--t", (char *)t, "--start-timeout", "0", "--log", (char *)file, NULL};
+/* a run without a controller (inputs on their safe values) on memq://, paced as given */
+static void make_log(const char *file, const char *t, const char *pace) {
+  char *argv[] = {(char *)env("HK_HILKIT"), "run", "servo", "--url", "memq://", "--pace",
+                  (char *)pace, "--t", (char *)t, "--start-timeout", "0", "--log", (char *)file,
+                  NULL};
   assert_int_equal(wait_exit(spawn(argv)), 0);
 }
 
@@ -137,17 +138,19 @@ static void test_replay(void **state) {
   (void)state;
   char file[512];
   path(file, sizeof file, "replay.lcmlog");
-  make_log(file, "1");
+  /* in real time: the player keeps the log's timing (an as-fast-as-possible log would come
+   * back as a 25 kHz burst, more than a loaded machine's UDP receive path holds) */
+  make_log(file, "1", "realtime");
   read_log(file, &L);
   assert_int_equal(L.outputs, 1000);
-  const char *url = "udpm://239.255.76.67:7713?ttl=0";
+  const char *url = "udpm://239.255.76.67:7713?ttl=0&recv_buf_size=4194304";
   lcm_t *lcm = lcm_create(url);
   assert_non_null(lcm);
   lcm_subscription_t *sub = lcm_subscribe(lcm, "HK_SERVO_OUTPUTS", on_out, &X);
   lcm_subscription_set_queue_capacity(sub, 4096);
   memset(&X, 0, sizeof X);
   char urlopt[128];
-  snprintf(urlopt, sizeof urlopt, "--lcm-url=%s", url);
+  snprintf(urlopt, sizeof urlopt, "--lcm-url=%s", "udpm://239.255.76.67:7713?ttl=0");
   char *argv[] = {(char *)env("HK_LOGPLAYER"), urlopt, "--speed=1", file, NULL};
   pid_t pid = spawn(argv);
   /* 1 s of log at speed 1; the player exits at its end: then drain for a bounded time */
@@ -210,7 +213,7 @@ static void test_python(void **state) {
   (void)state;
   char file[512], cmd[2048], line[512];
   path(file, sizeof file, "python.lcmlog");
-  make_log(file, "0.5");
+  make_log(file, "0.5", "afap");
   read_log(file, &L);
   snprintf(cmd, sizeof cmd, "PYTHONPATH='%s' '%s' '%s' '%s'", env("HK_PYTHONPATH"),
            env("HK_PYTHON"), env("HK_READ_LOG"), file);
