@@ -11,3 +11,6 @@ endif()
 string(STRIP "${HK_BENCH_CFLAGS}" HK_BENCH_CFLAGS)
 target_compile_definitions(hk_bench PRIVATE "HK_BENCH_BUILD_TYPE=\"${CMAKE_BUILD_TYPE}\""
   "HK_BENCH_CFLAGS=\"${HK_BENCH_CFLAGS}\"")
+if(TARGET hk_lcm_types)
+  add_subdirectory(lcm)
+endif()
