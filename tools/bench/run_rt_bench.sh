@@ -136,6 +136,7 @@ pp naive1
 pp dma1 --dma on
 plant hilkit "$hilkit" run servo --lcm on --pace lockstep --t $t_plant
 plant poll0 "$lb/hk_lcm_rtt_probe" --t $t_plant --poll 0
+plant rtprio0 "$lb/hk_lcm_rtt_probe" --t $t_plant --rt-priority 0
 pp dma2 --dma on
 pp naive2
 EOF
@@ -159,6 +160,9 @@ echo "    round trip p50 $pl50  p99 $pl99  max $plmax us   [$(grep '^commands' "
 pr=$(grep '^hk_lcm_rtt_probe:' "$tmp/plant.poll0.txt" || true)
 echo "  the same run with the executive's lockstep poll at 0 (hk_lcm_rtt_probe --poll 0; load $(sed -n 's/^load //p' "$tmp/plant.poll0.txt")):"
 echo "    round trip p50 $(echo "$pr" | kv p50_us)  p99 $(echo "$pr" | kv p99_us)  max $(echo "$pr" | kv max_us) us"
+pr0=$(grep '^hk_lcm_rtt_probe:' "$tmp/plant.rtprio0.txt" || true)
+echo "  the same run with the real-time thread at normal priority (hk_lcm_rtt_probe --rt-priority 0; load $(sed -n 's/^load //p' "$tmp/plant.rtprio0.txt")):"
+echo "    round trip p50 $(echo "$pr0" | kv p50_us)  p99 $(echo "$pr0" | kv p99_us)  max $(echo "$pr0" | kv max_us) us"
 declare -A P50 P99 PMAX PLOAD
 for t in naive1 dma1 dma2 naive2; do
   l=$(grep '^hk_lcm_pingpong: n=' "$tmp/pp.$t.txt" || true)
@@ -179,6 +183,7 @@ row "a ping-pong naive p50 / p99 [us] (before; after)" "${P50[naive1]} / ${P99[n
 row "a ping-pong dma 0 p50 / p99 [us] (before; after)" "${P50[dma1]} / ${P99[dma1]}; ${P50[dma2]} / ${P99[dma2]}" "${PLOAD[dma1]}; ${PLOAD[dma2]}" "hk_lcm_pingpong ping --n $n_rtt --dma on"
 row "a ratio plant / ping-pong p50, p99 (naive; dma 0)" "$r50n, $r99n; $r50d, $r99d" "$pl_load" "(aim: within 1.2)"
 row "a plant, lockstep poll 0: p50 / p99 [us]" "$(echo "$pr" | kv p50_us) / $(echo "$pr" | kv p99_us)" "$(sed -n 's/^load //p' "$tmp/plant.poll0.txt")" "hk_lcm_rtt_probe --t $t_plant --poll 0 + hk_pid_servo"
+row "a plant, RT thread SCHED_OTHER: p50 / p99 [us]" "$(echo "$pr0" | kv p50_us) / $(echo "$pr0" | kv p99_us)" "$(sed -n 's/^load //p' "$tmp/plant.rtprio0.txt")" "hk_lcm_rtt_probe --t $t_plant --rt-priority 0 + hk_pid_servo"
 for m in kick fdwait spin; do
   h=$(grep '^hk_lcm_hops: mode' "$tmp/hops.$m.txt" || true)
   row "a hops $m: rtt / kick->awake / seen p50 [us]" "$(echo "$h" | kv rtt_p50_us) / $(echo "$h" | kv hop1_p50_us) / $(echo "$h" | kv disc_p50_us)" "-" "hk_lcm_hops --mode $m --t 5"
@@ -210,11 +215,14 @@ echo "   late wake-ups are all of the second kind: the strict verdict adds the s
 echo "   period or more late, counted by hk_lcm_rtt_probe --pace realtime --lcm off, the same runner)"
 best=none
 best_strict=none
+fail=0
+fail_strict=0
 for r in 1000 2000 5000 10000 20000; do
   wait_quiet
   per_us=$((1000000 / r))
   hx=()
   [ "$r" -eq 20000 ] && hx=(--h 5e-5)
+  hs=${hx[*]:+ ${hx[*]}}
   l_s=$(load1)
   "$hilkit" run servo --lcm off --pace realtime --io-rate "$r" "${hx[@]}" --t "$secs" >"$tmp/rt.$r.txt" 2>"$tmp/rt.$r.err" || true
   ov=$(field_after "$tmp/rt.$r.txt" '^wake-up latency' overruns)
@@ -229,19 +237,20 @@ for r in 1000 2000 5000 10000 20000; do
   cyclictest -m -p 80 -i "$per_us" -l $((secs * r)) -q -h 5000 >"$tmp/cyc.$r.txt" 2>&1 || true
   read -r k50 k99 kmax klate kov ktot < <(cyc_stats "$tmp/cyc.$r.txt" "$per_us")
   verdict=no
-  if [ -n "$ov" ] && [ "$ov" -le "$klate" ]; then verdict=yes; best=$r; fi
+  # the highest rate such that it and every rate below it pass
+  if [ -n "$ov" ] && [ "$ov" -le "$klate" ]; then verdict=yes; [ "$fail" = 1 ] || best=$r; else fail=1; fi
   strict=no
-  if [ -n "$p_late" ] && [ $((p_late + p_ov)) -le "$klate" ]; then strict=yes; best_strict=$r; fi
+  if [ -n "$p_late" ] && [ $((p_late + p_ov)) -le "$klate" ]; then strict=yes; [ "$fail_strict" = 1 ] || best_strict=$r; else fail_strict=1; fi
   printf '  %5d Hz: hilkit overruns %s, skipped %s, wake p99 %s us, TET p99 %s us (load %s)\n' "$r" "${ov:-?}" "${sk:-?}" "$w99" "$tet99" "$l_s"
   printf '           probe: woken >= %d us late %s, overruns %s, skipped %s, wake p99 %s us (load %s)\n' "$per_us" "${p_late:-?}" "${p_ov:-?}" "${p_sk:-?}" "$(echo "$pl" | kv wake_p99_us)" "$l_p"
   printf '           cyclictest -i %d: late %s of %s, p50 %s, p99 %s, max %s us (load %s)\n' "$per_us" "$klate" "$ktot" "$k50" "$k99" "$kmax" "$l_c"
   printf '           overruns <= late: %s; woken late + overruns <= late: %s\n' "$verdict" "$strict"
-  row "c $r Hz: hilkit overruns, skipped" "${ov:-?}, ${sk:-?}" "$l_s" "hilkit run servo --lcm off --pace realtime --io-rate $r ${hx[*]} --t $secs"
-  row "c $r Hz: probe woken late, overruns, skipped" "${p_late:-?}, ${p_ov:-?}, ${p_sk:-?}" "$l_p" "hk_lcm_rtt_probe --pace realtime --lcm off --io-rate $r ${hx[*]} --t $secs"
+  row "c $r Hz: hilkit overruns, skipped" "${ov:-?}, ${sk:-?}" "$l_s" "hilkit run servo --lcm off --pace realtime --io-rate $r$hs --t $secs"
+  row "c $r Hz: probe woken late, overruns, skipped" "${p_late:-?}, ${p_ov:-?}, ${p_sk:-?}" "$l_p" "hk_lcm_rtt_probe --pace realtime --lcm off --io-rate $r$hs --t $secs"
   row "c $r Hz: cyclictest late (of samples)" "$klate (of $ktot)" "$l_c" "cyclictest -m -p 80 -i $per_us -l $((secs * r)) -q -h 5000"
   if [ "$r" -eq 1000 ]; then tet1=$tet99; tet1_load=$l_s; fi
 done
-echo "  highest rate with overruns <= cyclictest's late wake-ups: $best Hz; with woken late + overruns: $best_strict Hz"
+echo "  highest rate at which it and every lower rate pass: overruns <= cyclictest's late wake-ups: $best Hz; woken late + overruns <= late: $best_strict Hz"
 row "c highest rate: overruns <= late; + woken late" "$best Hz; $best_strict Hz" "-" "(the rows above)"
 echo
 
