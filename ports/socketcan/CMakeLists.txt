@@ -14,11 +14,9 @@ if(NOT HK_HAVE_LINUX_CAN_RAW_H)
   return()
 endif()
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/hk_can_port.c)
-  add_library(hk_can_port STATIC hk_can_port.c)
-  target_include_directories(hk_can_port PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(hk_can_port PUBLIC hk_kernel hk_options)
-endif()
+add_library(hk_can_port STATIC hk_can_port.c)
+target_include_directories(hk_can_port PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hk_can_port PUBLIC hk_kernel hk_options)
 
 # signal packing and DBC mapping (hk_can_sig, hk_can_map), candump recording and replay
 # (hk_candump), each in its own file

@@ -12,13 +12,18 @@
 #       the same path (needed for directories under /tmp, which is a tmpfs in the guest);
 #       returns CMD's exit status. e.g. (what CTest's can_vm_suite runs):
 #         hk_canvm.sh --rw build/double -- ctest --test-dir build/double -L '^can$'
+#   hk_canvm.sh --ctest BUILD_DIR [CTEST_ARGS...]
+#       what CTest's can_vm_suite runs: every test labelled `can` of BUILD_DIR in one guest
+#       boot (BUILD_DIR read-write, the source tree read-only), i.e.
+#         ctest --test-dir BUILD_DIR -L '^can$' --output-on-failure --no-tests=error CTEST_ARGS
+#       and without booting when BUILD_DIR has no such test (exit 0).
 #   hk_canvm.sh
-#       smoke test without the host root: boots, checks vcan0..vcan2, prints "hk_canvm: ok".
+#       smoke test without the host root: boots, checks vcan0..vcan3, prints "hk_canvm: ok".
 #
 # In the guest: vcan0 and vcan1 up with mtu 72 (CAN FD); vcan2 up with mtu 72 and a tbf qdisc
 # that behaves like a real 500 kbit/s controller with a 10-frame transmit queue (a flood gets
-# ENOBUFS there; plain vcan never pushes back, it has no queue); lo up with 224.0.0.0/4 routed
-# to it (LCM udpm works, isolated from the host). HK_CANVM=1 (and CAN_VM=1) are set; the root
+# ENOBUFS there; plain vcan never pushes back, it has no queue); vcan3 up with mtu 16 (classic
+# CAN only); lo up with 224.0.0.0/4 routed to it (LCM udpm works, isolated from the host). HK_CANVM=1 (and CAN_VM=1) are set; the root
 # fs is read-only, /tmp /run /var/tmp /dev/shm are tmpfs (lost at exit).
 #
 # Exit status: CMD's; 124 when the guest gave no exit marker (timeout, crash); 77 when QEMU or
@@ -30,6 +35,7 @@
 #   HK_CANVM_SMP      guest CPUs                                    (default 1)
 #   HK_CANVM_TIMEOUT  seconds for the whole guest run               (default 900)
 #   HK_CANVM_ACCEL    tcg or kvm                                    (default tcg; see below)
+#   HK_CANVM_CTEST    the ctest of --ctest                          (default: ctest on PATH)
 #   HK_CANVM_PASSENV  extra host variables exported into the guest; always passed when set:
 #                     CMOCKA_MESSAGE_OUTPUT CTEST_OUTPUT_ON_FAILURE ASAN_OPTIONS UBSAN_OPTIONS CI
 #
@@ -61,6 +67,18 @@ while (($#)); do
     --rw) rw+=("$(cd "$2" && pwd)"); shift 2 ;;
     --ro) ro+=("$(cd "$2" && pwd)"); shift 2 ;;
     --) shift; break ;;
+    --ctest)
+      bdir=$(cd "$2" && pwd); shift 2
+      ct=${HK_CANVM_CTEST:-ctest}
+      n=$("$ct" --test-dir "$bdir" -N -L '^can$' 2>/dev/null | sed -n 's/^Total Tests: *//p')
+      if [ "${n:-0}" = 0 ]; then
+        log "no test labelled can in $bdir: nothing to run in the guest"
+        exit 0
+      fi
+      log "$n test(s) labelled can in $bdir"
+      rw+=("$bdir"); ro+=("$repo")
+      set -- "$ct" --test-dir "$bdir" -L '^can$' --output-on-failure --no-tests=error "$@"
+      break ;;
     -h|--help) sed -n '2,/^set -euo/p' "$0" | sed '$d'; exit 0 ;;
     *) break ;;
   esac
@@ -194,11 +212,12 @@ mount -t proc proc /proc; mount -t sysfs sys /sys; mount -t devtmpfs dev /dev
 while read m; do insmod /lib/modules/$m.ko || echo "[guest] insmod $m failed"; done < /modules.order
 ip link set lo up
 for i in vcan0 vcan1 vcan2; do ip link add dev $i type vcan && ip link set $i mtu 72 && ip link set $i up; done
+ip link add dev vcan3 type vcan && ip link set vcan3 mtu 16 && ip link set vcan3 up
 ip link set lo multicast on 2>/dev/null; ip route add 224.0.0.0/4 dev lo 2>/dev/null
 rc=0
 if [ "$MODE" = smoke ]; then
-  for i in vcan0 vcan1 vcan2; do
-    [ "$(cat /sys/class/net/$i/mtu 2>/dev/null)" = 72 ] || { echo "[guest] $i missing or mtu not 72"; rc=1; }
+  for i in vcan0:72 vcan1:72 vcan2:72 vcan3:16; do
+    [ "$(cat /sys/class/net/${i%:*}/mtu 2>/dev/null)" = ${i#*:} ] || { echo "[guest] ${i%:*} missing or mtu not ${i#*:}"; rc=1; }
   done
   [ $rc = 0 ] && echo "hk_canvm: ok"
 else
