@@ -26,6 +26,9 @@
 
 #include "compose.h"
 #include "live.h"
+#ifdef HK_HAVE_CAN_MAP
+#include "dbc.h"
+#endif
 #include "hk_plant.h"
 #include "plants/plants.h"
 
@@ -57,6 +60,10 @@ static void usage(FILE *f) {
           "               (hilkit describe PLANT lists the parameters, ranges and values)\n"
           "\n");
   hk_live_usage(f);
+#ifdef HK_HAVE_CAN_MAP
+  fprintf(f, "\n");
+  hk_dbc_usage(f);
+#endif
   fprintf(f, "%s\nscalar build: %s\n",
           hk_live_available() ? "" : "(this build has no LCM port: the live options are refused)\n",
           HK_SCALAR_NAME);
@@ -483,6 +490,9 @@ int main(int argc, char **argv) {
   if (!strcmp(argv[1], "list")) return cmd_list();
   if (!strcmp(argv[1], "describe")) return cmd_describe(argc - 2, argv + 2);
   if (!strcmp(argv[1], "compose")) return cmd_compose(argc - 2, argv + 2);
+#ifdef HK_HAVE_CAN_MAP
+  if (!strcmp(argv[1], "dbc")) return hk_cmd_dbc(argc - 2, argv + 2);
+#endif
   fprintf(stderr, "hilkit: unknown command '%s' (hilkit --help)\n", argv[1]);
   return 2;
 }
