@@ -36,9 +36,10 @@
  * it within a poll period (HK_CD_REC_POLL_US). The reader and player do file I/O (read(2)) with
  * bounded memory: for replay runs and tools, not for a real-time thread's step.
  *
- * Frame: the frame layer's hk_can_frame (ports/socketcan/hk_can_port.h) was not committed when
- * this was written, so hk_cd_frame is our own minimal frame with the same content (id with an
- * EFF flag, len 0..64, FD/BRS/ESI/RTR flags, data, timestamp, interface index).
+ * Frame: hk_cd_frame is this module's own frame (written before the frame layer's hk_can_frame
+ * of hk_can_port.h was committed): the same id convention and flag values, with an interface
+ * index into the recorder's or player's name table instead of the kernel's ifindex.
+ * hk_cd_from_can and hk_cd_to_can convert (a copy; flags are checked equal at compile time).
  */
 #ifndef HK_CANDUMP_H
 #define HK_CANDUMP_H
@@ -48,6 +49,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "hk_can_port.h"
 #include "hk_status.h"
 
 /* ---- frames ------------------------------------------------------------------------------ */
@@ -83,6 +85,33 @@ typedef struct hk_cd_frame {
                        when read back */
   uint8_t data[HK_CD_DATA_MAX];
 } hk_cd_frame;
+
+_Static_assert(HK_CD_EFF == HK_CAN_EFF && HK_CD_FD == HK_CAN_FD && HK_CD_BRS == HK_CAN_BRS &&
+                   HK_CD_ESI == HK_CAN_ESI && HK_CD_RTR == HK_CAN_RTR && HK_CD_ERR == HK_CAN_ERR &&
+                   HK_CD_DATA_MAX == HK_CAN_MAX_LEN,
+               "hk_cd_frame and hk_can_frame share the id convention and flag values");
+
+/** The frame layer's frame c as a log frame on interface index iface (HK_CAN_TS_KERNEL and
+ *  the receive fields are not logged). */
+static inline void hk_cd_from_can(hk_cd_frame *out, const hk_can_frame *c, uint16_t iface) {
+  out->id = c->id;
+  out->len = c->len <= HK_CD_DATA_MAX ? c->len : (uint8_t)HK_CD_DATA_MAX;
+  out->flags = (uint8_t)(c->flags & (HK_CD_FD | HK_CD_BRS | HK_CD_ESI | HK_CD_RTR | HK_CD_ERR));
+  out->iface = iface;
+  out->t_ns = c->t_ns;
+  for (unsigned i = 0; i < out->len; i++) out->data[i] = c->data[i];
+}
+
+/** A log frame f as the frame layer's frame (rx HK_CAN_RX_NONE, ifindex 0). */
+static inline void hk_cd_to_can(hk_can_frame *out, const hk_cd_frame *f) {
+  out->id = f->id;
+  out->len = f->len;
+  out->flags = f->flags;
+  out->rx = HK_CAN_RX_NONE;
+  out->ifindex = 0;
+  out->t_ns = f->t_ns;
+  for (unsigned i = 0; i < HK_CD_DATA_MAX; i++) out->data[i] = i < f->len ? f->data[i] : 0u;
+}
 
 /** Why a line was not a frame (hk_cd_parse's result; counts index by it). */
 typedef enum hk_cd_cause {

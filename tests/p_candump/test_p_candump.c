@@ -19,7 +19,8 @@
  *   queued, every further put refused and counted, the file the queued frames only; SIGKILL
  *   mid-run leaves whole lines only (consecutive frames, no torn line); write errors
  *   (/dev/full) counted and lost; a partial write under a file size limit cut back to whole
- *   lines; refusals.
+ *   lines; refusals;
+ * - the frame layer's hk_can_frame converted both ways without loss.
  * Builds: double (nothing scalar-dependent). */
 #define _POSIX_C_SOURCE 200809L
 #include <errno.h>
@@ -880,6 +881,22 @@ static void test_rec_refusals(void **state) {
   unlink(path);
 }
 
+static void test_can_frame_conversion(void **state) {
+  (void)state;
+  uint64_t s = 3;
+  for (unsigned k = 0; k < 2000; k++) {
+    hk_cd_frame f, g;
+    hk_can_frame c;
+    cd_random_frame(&s, &f, 2);
+    hk_cd_to_can(&c, &f);
+    c.flags |= HK_CAN_TS_KERNEL; /* not logged */
+    hk_cd_from_can(&g, &c, f.iface);
+    assert_int_equal(cd_frame_cmp(&f, &g), 0);
+    assert_int_equal(g.iface, f.iface);
+    assert_true(hk_cd_frame_ok(&g));
+  }
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_format_examples), cmocka_unit_test(test_round_trip),
@@ -888,6 +905,7 @@ int main(void) {
       cmocka_unit_test(test_player),          cmocka_unit_test(test_rec_round_trip),
       cmocka_unit_test(test_rec_drops_exact), cmocka_unit_test(test_rec_sigkill),
       cmocka_unit_test(test_rec_write_errors), cmocka_unit_test(test_rec_refusals),
+      cmocka_unit_test(test_can_frame_conversion),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
