@@ -13,7 +13,19 @@ endif()
 # on the host: the schedule, the FD lengths, the no-AF_CAN refusal
 hk_add_test(test_p_can_sched SOURCES test_p_can_sched.c BUILDS double float fixed LIBS hk_can_port)
 
-# in the guest, on vcan0..vcan3; the frame layer has no scalar code: double builds only
+# one guest boot for every `can` test of this build tree (none: returns at once)
+add_test(NAME can_vm_suite COMMAND ${PROJECT_SOURCE_DIR}/tests/support/hk_canvm.sh
+  --ctest ${CMAKE_BINARY_DIR})
+set_tests_properties(can_vm_suite PROPERTIES LABELS vm SKIP_RETURN_CODE 77 TIMEOUT 1500
+  ENVIRONMENT "HK_CANVM_CTEST=${CMAKE_CTEST_COMMAND};CMOCKA_MESSAGE_OUTPUT=stdout")
+
+# in the guest, on vcan0..vcan3; the frame layer has no scalar code: double builds only. Not in
+# cross builds: qemu-user (7.2, which runs them) translates no SOL_CAN_RAW socket option
+# (CAN_RAW_FILTER, _ERR_FILTER, _FD_FRAMES, _RECV_OWN_MSGS all give ENOPROTOOPT), so under
+# emulation they would test the emulator; the ARM builds compile the port and run the host test
+if(CMAKE_CROSSCOMPILING)
+  return()
+endif()
 foreach(t test_p_can_frames test_p_can_faults test_p_can_flood)
   hk_add_test(${t} SOURCES ${t}.c BUILDS double LIBS hk_can_port)
   if(TEST ${t})
@@ -21,9 +33,3 @@ foreach(t test_p_can_frames test_p_can_faults test_p_can_flood)
       TIMEOUT 300)
   endif()
 endforeach()
-
-# one guest boot for every `can` test of this build tree (none: returns at once)
-add_test(NAME can_vm_suite COMMAND ${PROJECT_SOURCE_DIR}/tests/support/hk_canvm.sh
-  --ctest ${CMAKE_BINARY_DIR})
-set_tests_properties(can_vm_suite PROPERTIES LABELS vm SKIP_RETURN_CODE 77 TIMEOUT 1500
-  ENVIRONMENT "HK_CANVM_CTEST=${CMAKE_CTEST_COMMAND};CMOCKA_MESSAGE_OUTPUT=stdout")
