@@ -61,7 +61,7 @@ unavailable() { # cannot get QEMU or the kernel: a skip (77) outside CI, a failu
   exit 77
 }
 
-rw=() ro=()
+rw=() ro=() tmp=()
 while (($#)); do
   case $1 in
     --rw) rw+=("$(cd "$2" && pwd)"); shift 2 ;;
@@ -70,13 +70,18 @@ while (($#)); do
     --ctest)
       bdir=$(cd "$2" && pwd); shift 2
       ct=${HK_CANVM_CTEST:-ctest}
-      n=$("$ct" --test-dir "$bdir" -N -L '^can$' 2>/dev/null | sed -n 's/^Total Tests: *//p')
+      # counted in the generated CTestTestfile.cmake files: `ctest -N` would overwrite the
+      # LastTest.log of the host's ctest that runs this
+      n=$(grep -rhoE 'LABELS "([^"]*;)?can(;[^"]*)?"' "$bdir" --include=CTestTestfile.cmake | wc -l || true)
       if [ "${n:-0}" = 0 ]; then
         log "no test labelled can in $bdir: nothing to run in the guest"
         exit 0
       fi
       log "$n test(s) labelled can in $bdir"
-      rw+=("$bdir"); ro+=("$repo")
+      # the guest's ctest gets a Testing/ of its own (a tmpfs), so that it does not write into the
+      # LastTest.log and cost data of the host's ctest running this very test
+      mkdir -p "$bdir/Testing"
+      rw+=("$bdir"); ro+=("$repo"); tmp+=("$bdir/Testing")
       set -- "$ct" --test-dir "$bdir" -L '^can$' --output-on-failure --no-tests=error "$@"
       break ;;
     -h|--help) sed -n '2,/^set -euo/p' "$0" | sed '$d'; exit 0 ;;
@@ -194,11 +199,16 @@ if (($#)); then
   i=0
   while read -r mode path; do
     [ -n "$path" ] || continue
+    if [ "$mode" = tmpfs ]; then
+      echo "- tmpfs $path" >> "$IRD/shares"
+      continue
+    fi
     ro_opt=""; [ "$mode" = ro ] && ro_opt=",readonly=on"
     VIRTFS+=(-virtfs "local,path=$path,mount_tag=hk$i,security_model=none$ro_opt,multidevs=remap")
     echo "hk$i $mode $path" >> "$IRD/shares"
     i=$((i + 1))
-  done < <({ for d in "${rw[@]}"; do echo "rw $d"; done; for d in "${ro[@]}"; do echo "ro $d"; done; } |
+  done < <({ for d in "${rw[@]}"; do echo "rw $d"; done; for d in "${ro[@]}"; do echo "ro $d"; done
+             for d in "${tmp[@]}"; do echo "tmpfs $d"; done; } |
     awk '{ print length($2), $0 }' | sort -n | cut -d' ' -f2-)
 fi
 echo "MODE=$MODE" > "$IRD/job.env"
@@ -228,6 +238,7 @@ else
   while read tag mode path; do
     o=""; [ "$mode" = ro ] && o=",ro"
     mkdir -p "/mnt$path" 2>/dev/null
+    if [ "$mode" = tmpfs ]; then mount -t tmpfs hk "/mnt$path" || rc=1; continue; fi
     mount -t 9p -o trans=virtio,version=9p2000.L,msize=262144$o "$tag" "/mnt$path" || { echo "[guest] 9p mount of $path failed"; rc=1; }
   done < /shares
   # vcan2: a 500 kbit/s bus behind a 10-frame queue (160 bytes of 16-byte classic frames)
