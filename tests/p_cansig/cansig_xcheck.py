@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""cansig_xcheck.py XCHECK LAYOUTS.dbc WORKDIR - hilkit's signal packing against cantools.
+"""cansig_xcheck.py XCHECK LAYOUTS.dbc WORKDIR [servo] - hilkit's signal packing against cantools.
 
   layouts: every message of LAYOUTS.dbc (Intel, Motorola, signed, unsigned, float32, float64,
     multiplexed, bit 0, bit 63, bits crossing bytes, 1- and 64-bit signals, 29-bit ids, FD 64 bytes)
@@ -13,7 +13,8 @@
       cantools' decoded value exactly (clamped to [min, max]; NaN refused), and refuse short frames.
   servo: `hilkit dbc servo` (classic and --fd --ext) loads in cantools strict mode with no Python
     warning and no log record; values round-trip through the servo's default mapping within one
-    raw step, both ways.
+    raw step, both ways. With HK_HILKIT set the DBC comes from that program (`hilkit dbc`), else
+    from XCHECK, which runs the same code (tools/hilkit/dbc.c); "servo" runs these checks alone.
 Prints the counts; exits 1 on the first mismatches (up to 10 shown).
 """
 import io
@@ -30,6 +31,9 @@ from decimal import ROUND_HALF_UP, Decimal
 import cantools
 
 XCHECK, LAYOUTS, WORK = sys.argv[1], sys.argv[2], sys.argv[3]
+ONLY_SERVO = len(sys.argv) > 4 and sys.argv[4] == "servo"
+HILKIT = os.environ.get("HK_HILKIT")
+os.makedirs(WORK, exist_ok=True)
 N = int(os.environ.get("HK_XCHECK_N", "3000"))
 FLT_MAX = struct.unpack("<f", b"\xff\xff\x7f\x7f")[0]
 DBL_MAX = sys.float_info.max
@@ -284,11 +288,16 @@ def check_decode(db):
 def check_servo():
     for extra in ([], ["--fd", "--ext", "--base-id", "0x18DA0000"]):
         path = os.path.join(WORK, "servo%s.dbc" % ("_fd" if extra else ""))
-        run(["dbc", "servo", "--out", path] + extra)
+        if HILKIT:
+            r = subprocess.run([HILKIT, "dbc", "servo", "--out", path] + extra, capture_output=True, text=True)
+            if r.returncode:
+                sys.exit(f"{HILKIT} dbc servo: exit {r.returncode}: {r.stderr}")
+        else:
+            run(["dbc", "servo", "--out", path] + extra)
         db, warns, logs = load_quiet(path)
         if warns or logs:
             fail(f"hilkit dbc servo {' '.join(extra)}: cantools warned {warns} / logged {logs}")
-        print(f"hilkit dbc servo {' '.join(extra)}: {len(db.messages)} messages, {len(warns)} warnings, "
+        print(f"{'hilkit' if HILKIT else 'cansig_xcheck'} dbc servo {' '.join(extra)}: {len(db.messages)} messages, {len(warns)} warnings, "
               f"{len(logs)} log records (strict load)")
         if extra:
             if not all(m.is_fd and m.is_extended_frame for m in db.messages):
@@ -331,14 +340,15 @@ def check_servo():
 
 
 def main():
-    seed = int(os.environ.get("HK_XCHECK_SEED", "0")) or random.randrange(1 << 30)
+    seed = int(os.environ.get("HK_XCHECK_SEED", "20261215"))  # fixed: a failure repeats
     random.seed(seed)
-    print(f"cantools {cantools.__version__}, seed {seed} (HK_XCHECK_SEED repeats it), N = {N} per message")
+    print(f"cantools {cantools.__version__}, seed {seed} (HK_XCHECK_SEED sets another), N = {N} per message")
     db, warns, logs = load_quiet(LAYOUTS)
     for m in db.messages:
         m.unused_bit_pattern = 0  # hilkit sends unused bits as 0 (cantools' DBC default is 1s)
-    check_encode(db)
-    check_decode(db)
+    if not ONLY_SERVO:
+        check_encode(db)
+        check_decode(db)
     check_servo()
     if fails:
         print(f"{len(fails)} mismatches")
