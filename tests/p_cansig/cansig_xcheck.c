@@ -122,8 +122,8 @@ static int hexval(int c) {
 
 /* "D name hex": fills name, data; returns the byte count or -1 */
 static int read_frame(const char *line, char *name, size_t nlen, uint8_t *data) {
-  char hex[2 * HK_CAN_MAX_LEN + 2];
-  if (sscanf(line, "D %63s %130s", name, hex) != 2 || nlen < 64) return -1;
+  char hex[160];
+  if (sscanf(line, "D %63s %159s", name, hex) != 2 || nlen < 64) return -1;
   if (!strcmp(hex, "-")) return 0;
   size_t h = strlen(hex);
   if (h % 2 || h / 2 > HK_CAN_MAX_LEN) return -1;
