@@ -452,7 +452,8 @@ static void test_default_map(void **st) {
       }
     }
   }
-  printf("servo default mapping: worst round trip %.4f raw steps; clamps counted %u\n", worst, c.tx_clamp_phys);
+  printf("servo default mapping: worst round trip %.4f raw steps; clamps counted %lu\n", worst,
+         (unsigned long)c.tx_clamp_phys);
   assert_true(c.tx_clamp_phys > 0); /* theta_enc is +-pi, the random values +-1e4 */
   assert_int_equal(c.tx_clamp_raw + c.tx_nan + c.rx_short + c.rx_nan, 0);
   /* RX: the command, then its safe value */
