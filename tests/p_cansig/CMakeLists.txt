@@ -34,9 +34,17 @@ if(NOT EXISTS ${HK_PYENV}/bin/python AND NOT "$ENV{CI}" STREQUAL "true")
   message(STATUS "p_cansig: no venv at ${HK_PYENV} (bash tools/pyenv.sh): the cantools comparisons are not registered")
   return()
 endif()
-# the C side of the comparisons: packs and unpacks on request, and runs hilkit dbc's code
-add_executable(cansig_xcheck cansig_xcheck.c ${PROJECT_SOURCE_DIR}/tools/hilkit/dbc.c)
-target_include_directories(cansig_xcheck PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tools/hilkit)
+# the C side of the comparisons: packs and unpacks on request, and runs hilkit dbc's code; its
+# layout tables are written at build time by the importer (hk_dbc_header, sig.cmake), so the
+# comparison is of what the tool writes from the DBC (test_p_cansig_dbc2c: the same bytes as
+# the checked-in layouts_gen.h the other builds compile)
+hk_dbc_header(OUT ${CMAKE_CURRENT_BINARY_DIR}/gen/layouts_build.h DBC ${CMAKE_CURRENT_SOURCE_DIR}/layouts.dbc
+  ARGS --name hk_layouts)
+add_executable(cansig_xcheck cansig_xcheck.c ${PROJECT_SOURCE_DIR}/tools/hilkit/dbc.c
+  ${CMAKE_CURRENT_BINARY_DIR}/gen/layouts_build.h)
+target_compile_definitions(cansig_xcheck PRIVATE HK_LAYOUTS_BUILD)
+target_include_directories(cansig_xcheck PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/gen)
+target_include_directories(cansig_xcheck PRIVATE ${PROJECT_SOURCE_DIR}/tools/hilkit)
 target_link_libraries(cansig_xcheck PRIVATE hk_can_map hk_models hk_kernel hk_options m)
 
 set(run ${CMAKE_CURRENT_SOURCE_DIR}/with_pyenv.sh ${HK_PYENV})

@@ -21,7 +21,12 @@
 
 #include "dbc.h"
 #include "hk_can_map.h"
+/* the tables hk_dbc2c.py wrote at build time (CMakeLists.txt), else the checked-in copy */
+#ifdef HK_LAYOUTS_BUILD
+#include "layouts_build.h"
+#else
 #include "layouts_gen.h"
+#endif
 #include "plants/plants.h"
 
 static uint64_t rng = 0x9E3779B97F4A7C15u;
