@@ -70,6 +70,12 @@ static void log_received(hk_lcm_runner *r, const hk_px_msg *m) {
 
 /* ---- one period, real-time thread ---- */
 
+/* copy the inputs of mask from v into r->in */
+static void merge(hk_lcm_runner *r, const double *v, uint32_t mask) {
+  for (int i = 0; i < r->sys->n_ext_in; i++)
+    if (mask & (1u << i)) r->in[i] = v[i];
+}
+
 static void apply_inputs(hk_lcm_runner *r) {
   r->m.step = r->sys->n;
   r->m.n = (uint32_t)r->sys->n_ext_in;
@@ -142,7 +148,8 @@ static void handle_param(hk_lcm_runner *r) {
 }
 
 static void status(hk_lcm_runner *r) {
-  uint32_t mask = r->cfg.px.pace == HK_PX_LOCKSTEP ? r->stale_mask : r->wd.mask;
+  uint32_t mask = r->cfg.px.pace == HK_PX_LOCKSTEP ? r->stale_mask : r->wd.mask & r->lcm_inputs;
+  if (r->cfg.extra && r->cfg.extra->stale) mask |= r->cfg.extra->stale(r->cfg.extra->ctx);
   hk_lcm_status_pack(&r->m, &r->ex, r->sys->st.saturations, mask);
   if (r->cfg.px.pace != HK_PX_LOCKSTEP) {
     /* free-running, the runner takes the commands and its watchdog declares the silences */
@@ -165,6 +172,7 @@ static void status(hk_lcm_runner *r) {
 static int io(void *ctx, hk_px_exec *ex) {
   hk_lcm_runner *r = (hk_lcm_runner *)ctx;
   hk_system *s = r->sys;
+  int changed = 0;
   if (r->port_on && r->cfg.px.pace != HK_PX_LOCKSTEP) {
     /* free-running: the newest command wins; every one taken is logged as received */
     int got = 0;
@@ -173,18 +181,25 @@ static int io(void *ctx, hk_px_exec *ex) {
       if (got) r->cmd_superseded++;
       got = 1;
       log_received(r, q);
-      memcpy(r->in, q->v, sizeof(double) * (size_t)s->n_ext_in);
+      merge(r, q->v, r->lcm_inputs);
     }
     if (got) {
       r->cmd_taken++;
       hk_lcm_wd_arrival(&r->wd, s->n);
     }
     uint32_t before = r->wd.mask;
-    hk_lcm_wd_apply(&r->wd, s->n, r->in);
-    if (got || r->wd.mask != before) {
-      apply_inputs(r);
-      log_inputs(r, s->n);
-    }
+    memcpy(r->tmp, r->in, sizeof r->tmp);
+    hk_lcm_wd_apply(&r->wd, s->n, r->tmp);
+    merge(r, r->tmp, r->lcm_inputs);
+    changed = got || r->wd.mask != before;
+  }
+  if (r->cfg.extra && r->cfg.extra->rx(r->cfg.extra->ctx, s->n, r->tmp)) {
+    merge(r, r->tmp, r->cfg.extra->inputs);
+    changed = 1;
+  }
+  if (changed) {
+    apply_inputs(r);
+    log_inputs(r, s->n);
   }
   handle_param(r);
   if (r->periods_done % r->status_every == 0) status(r);
@@ -201,6 +216,7 @@ static void publish(void *ctx, const hk_px_msg *out) {
     r->m.flags = HK_LCM_OUT_OUTPUTS;
     if (hk_px_mbox_push(&r->out, &r->m)) hk_lcm_port_kick(&r->port);
   }
+  if (r->cfg.extra) r->cfg.extra->tx(r->cfg.extra->ctx, out->step, out->v, out->n);
   if (r->logging) {
     hilkit_outputs_t *o = &r->eo;
     memset(o, 0, sizeof *o);
@@ -221,15 +237,18 @@ static int post(void *ctx, hk_px_exec *ex) {
     r->last_cmd_ok = ex->st.cmd_ok;
     r->cmd_taken++;
     log_received(r, &ex->cmd);
-    memcpy(r->in, ex->cmd.v, sizeof(double) * (size_t)r->sys->n_ext_in);
+    merge(r, ex->cmd.v, r->lcm_inputs);
     r->stale_mask = 0;
-    log_inputs(r, n);
   } else if (ex->st.wd_misses != r->last_miss) {
     r->last_miss = ex->st.wd_misses;
-    memcpy(r->in, r->cfg.safe, sizeof(double) * (size_t)r->sys->n_ext_in);
-    r->stale_mask = r->sys->n_ext_in >= 32 ? 0xffffffffu : (1u << r->sys->n_ext_in) - 1u;
-    log_inputs(r, n);
+    merge(r, r->cfg.safe, r->lcm_inputs);
+    r->stale_mask = r->lcm_inputs;
+  } else {
+    return 0;
   }
+  /* the executive applied every input of the command: the second port's ones come back */
+  if (r->cfg.extra) apply_inputs(r);
+  log_inputs(r, n);
   return 0;
 }
 
@@ -341,6 +360,17 @@ hk_status hk_lcm_run(hk_lcm_runner *r, hk_system *s, const hk_lcm_run_config *cf
       return HK_EINVAL;
     }
   }
+  /* every input exactly one source */
+  uint32_t all = s->n_ext_in >= 32 ? 0xffffffffu : (1u << s->n_ext_in) - 1u;
+  uint32_t ext = c->extra ? c->extra->inputs & all : 0u;
+  r->lcm_inputs = c->lcm ? all & ~ext : 0u;
+  if (c->extra && !c->lcm)
+    for (int e = 0; e < s->n_ext_in; e++)
+      if (!(ext & (1u << e))) {
+        hk_msgf(&r->msg, "run: input %s has no source: %s does not carry it and LCM is off",
+                s->ext_in_name[e], c->extra->name);
+        return HK_EINVAL;
+      }
   chan(r->ch_run, c->port.prefix, "RUN");
   chan(r->ch_desc, c->port.prefix, "DESC");
   chan(r->ch_out, c->port.prefix, "OUTPUTS");
@@ -373,9 +403,10 @@ hk_status hk_lcm_run(hk_lcm_runner *r, hk_system *s, const hk_lcm_run_config *cf
 
   /* with a controller the inputs start on their safe values */
   for (int e = 0; e < s->n_ext_in; e++)
-    r->in[e] = c->lcm ? c->safe[e]
-                      : hk_to_double(s->sig[s->ext_in_sig[e]]) * s->sig_scale[s->ext_in_sig[e]];
-  if (c->lcm) apply_inputs(r);
+    r->in[e] = c->lcm || c->extra
+                   ? c->safe[e]
+                   : hk_to_double(s->sig[s->ext_in_sig[e]]) * s->sig_scale[s->ext_in_sig[e]];
+  if (c->lcm || c->extra) apply_inputs(r);
   make_desc(r);
   uint64_t n0 = s->n;
   double to[HK_PX_MAX_SIG];

@@ -18,6 +18,10 @@
  *     INPUTS (command_t whose step is the step at which the values took effect, values as
  *     applied, SI), STATUS, PARAM (param_request_t as applied: "instance.param", value) and
  *     PARAM_ACK. With these a replay rebuilds the plant and re-simulates the run bit for bit.
+ * A second port (cfg.extra, e.g. SocketCAN) feeds the inputs it names and sends the outputs it
+ * carries in the same period; the LCM port then feeds the other inputs (the values a command
+ * carries for the second port's inputs are ignored). Every input has exactly one source: with
+ * LCM off, an input the second port does not feed is refused at start, named.
  * With the port on, the inputs start on their safe values. Before the first period the runner
  * re-publishes the step-0 outputs every 20 ms until a first command arrives (start_timeout), so
  * a controller may start before or after the plant and a lockstep run is deterministic.
@@ -57,6 +61,8 @@ typedef struct hk_lcm_run_config {
   double start_timeout;       /**< wait this long for the controller's first command [s]
                                    (0: do not wait) */
   const char *log_path;       /**< LCM event log file, NULL: none */
+  const hk_px_port *extra;     /**< a second port (e.g. SocketCAN) feeding the inputs it names;
+                                    the LCM port then feeds the others; NULL: none */
   void (*on_start)(void *ctx); /**< on the real-time thread once start-up is over, just before
                                     the first period (e.g. a test arming its heap watch); NULL */
   void (*on_end)(void *ctx);   /**< on the real-time thread right after the last period; NULL */
@@ -78,6 +84,8 @@ typedef struct hk_lcm_runner {
   uint64_t periods_done;         /**< periods run (the runner's count) */
   uint64_t last_cmd_ok, last_miss;
   uint32_t stale_mask;           /**< lockstep: inputs on safe values after a miss */
+  uint32_t lcm_inputs;           /**< inputs the LCM port feeds (the others: cfg.extra's) */
+  double tmp[HK_PX_MAX_SIG];
   uint64_t param_applied;        /**< parameter changes staged and acknowledged OK */
   uint64_t param_refused;        /**< parameter requests refused on the real-time side */
   uint64_t cmd_taken;            /**< commands taken (free-running: newest per period) */

@@ -88,6 +88,23 @@ int hk_px_mbox_pop(hk_px_mbox *m, hk_px_msg *out);
 /** Messages waiting (a snapshot). */
 unsigned hk_px_mbox_count(hk_px_mbox *m);
 
+/* ---- a port the runner drives beside its own (e.g. SocketCAN) ------------------------ */
+
+/** A port driven once per period on the real-time thread (bounded, never blocking): it feeds
+ *  a fixed set of the external inputs and sends the outputs it carries. */
+typedef struct hk_px_port {
+  const char *name;  /**< for messages, e.g. "CAN vcan0" */
+  void *ctx;         /**< for the functions */
+  uint32_t inputs;   /**< bit i: this port feeds external input i (fixed after start) */
+  /** Period start: read what arrived and write the inputs it feeds into in[] (SI; a stale one
+   *  takes its safe value); returns the bits of in[] it wrote. */
+  uint32_t (*rx)(void *ctx, uint64_t step, double *in);
+  /** The period's outputs (SI, index order) at step: send what is due. */
+  void (*tx)(void *ctx, uint64_t step, const double *out, uint32_t n);
+  /** Its inputs now on their safe values (bits as in inputs); may be NULL. */
+  uint32_t (*stale)(void *ctx);
+} hk_px_port;
+
 /* ---- the executive ------------------------------------------------------------------- */
 
 /** How periods are paced. */
