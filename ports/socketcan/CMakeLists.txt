@@ -22,3 +22,4 @@ target_link_libraries(hk_can_port PUBLIC hk_kernel hk_options)
 # (hk_candump), each in its own file
 include(${CMAKE_CURRENT_SOURCE_DIR}/sig.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/candump.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/table.cmake OPTIONAL)

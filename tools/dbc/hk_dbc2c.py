@@ -3,9 +3,13 @@
 static message and signal tables of ports/socketcan/hk_can_sig.h and the frame table of
 hk_can_map.h, its signals mapped to a plant's external inputs and outputs by name.
 
-    hk_dbc2c.py FILE.dbc [--plant SIGNALS.json] [--out HEADER] [--name PREFIX]
+    hk_dbc2c.py FILE.dbc [--plant SIGNALS.json] [--out HEADER] [--table TABLE] [--name PREFIX]
                 [--rename DBC_SIGNAL=PLANT_SIGNAL ...] [--rename-file FILE] [--strict]
                 [--all-inputs] [--node NODE] [--timeout-ms T]
+
+--out writes the C header (standard output when neither --out nor --table is given); --table
+writes the same mapping as a text table that `hilkit run PLANT --can IFACE --can-table TABLE`
+loads at run time (ports/socketcan/hk_can_table.h reads it; its grammar is below).
 
 SIGNALS.json is what `hilkit dbc PLANT --json` prints: {"plant": ..., "inputs": [{"name",
 "unit", "min", "max"}...], "outputs": [...]}. A DBC signal maps to the plant signal of the same
@@ -28,6 +32,21 @@ Refused, with the message and signal named (exit status 1, nothing written):
   - with --strict, a DBC signal whose name matches no plant signal;
   - with --all-inputs, a plant input that no DBC signal feeds.
 cantools loads the file in strict mode (overlapping signals and the like are its refusals).
+
+The table (version 1; ports/socketcan/hk_can_table.h has the grammar and every limit):
+    hilkit-can-table 1
+    # comments and blank lines anywhere after the first line
+    plant servo                      (the plant --plant named; omitted without --plant)
+    frame CMD id=0x200 ext=0 fd=0 len=8 dir=rx period_us=10000 timeout_us=50000 nsig=2
+    sig voltage_cmd plant=u_a start=7 len=16 order=motorola type=signed mux=plain mux_val=0 ...
+        ... scale=0.001 offset=0.0 min=-12.0 max=12.0 safe=1.5 unit="V"     (on one line)
+    ...
+    end frames=3 signals=8
+Every key is written, once; numbers are Python's repr of the double (shortest text that reads
+back to the same bits with a correctly rounded strtod); `-` is "none" (plant, unit); names that
+are not plain tokens and every unit are quoted ("..." with \\\\, \\" and \\xHH escapes).
+Messages that carry no plant signal are in the header's message tables but not in the mapping:
+the table lists them as comments.
 """
 import argparse
 import json
@@ -229,7 +248,7 @@ def convert(args, text, db, plant):
         timeout_ms = int(attrs["HkRxTimeout"].value) if "HkRxTimeout" in attrs else args.timeout_ms
         msgs.append(dict(msg=msg, cname=c_ident(msg.name), fd=fd, sigs=sigs))
         if direction:
-            frames.append(dict(cname=c_ident(msg.name), dir=direction, period_us=int(period_ms) * 1000,
+            frames.append(dict(m=msgs[-1], cname=c_ident(msg.name), dir=direction, period_us=int(period_ms) * 1000,
                                timeout_us=timeout_ms * 1000 if direction == "RX" else 0, plant=pnames, safe=safe))
     if args.all_inputs and plant:
         for name in ins:
@@ -281,12 +300,72 @@ def write_header(args, msgs, frames, plant, out):
     w("};\n\n#endif\n")
 
 
+def t_str(s, quote=False):
+    """a table token: bare when it can be, else quoted (backslash escapes for backslash, quote and bytes)"""
+    if s is None:
+        return "-"
+    if not quote and s and s != "-" and re.fullmatch(r'[!#-<>-\[\]-~]+', s):
+        return s
+    out = []
+    for b in s.encode("utf-8"):
+        ch = chr(b)
+        if ch in '"\\':
+            out.append("\\" + ch)
+        elif b < 0x20 or b > 0x7E:
+            out.append("\\x%02x" % b)
+        else:
+            out.append(ch)
+    return '"' + "".join(out) + '"'
+
+
+def t_num(x):
+    x = float(x)
+    if not math.isfinite(x):
+        raise ValueError(x)
+    return repr(x)
+
+
+T_ORDER = {"HK_CAN_INTEL": "intel", "HK_CAN_MOTOROLA": "motorola"}
+T_TYPE = {"HK_CAN_UNSIGNED": "unsigned", "HK_CAN_SIGNED": "signed", "HK_CAN_FLOAT32": "float32",
+          "HK_CAN_FLOAT64": "float64"}
+T_MUX = {"HK_CAN_PLAIN": "plain", "HK_CAN_MUXER": "muxer", "HK_CAN_MUXED": "muxed"}
+
+
+def write_table(args, msgs, frames, plant, out):
+    w = out.write
+    w("hilkit-can-table 1\n")
+    w(f"# written by tools/dbc/hk_dbc2c.py from {args.dbc.split('/')[-1]} (cantools {cantools.__version__})"
+      f"{' for plant ' + plant['plant'] if plant else ''}; do not edit: regenerate\n")
+    w("# hilkit run PLANT --can IFACE --can-table FILE loads it (ports/socketcan/hk_can_table.h)\n")
+    if plant:
+        w(f"plant {t_str(plant['plant'])}\n")
+    in_map = {id(fr["m"]) for fr in frames}
+    for m in msgs:
+        if id(m) not in in_map:
+            w(f"# message {t_str(m['msg'].name)} (id {m['msg'].frame_id:#x}) carries no plant signal: not in the mapping\n")
+    nsig = 0
+    for fr in frames:
+        m = fr["m"]
+        msg = m["msg"]
+        w(f"\nframe {t_str(msg.name)} id={msg.frame_id:#x} ext={int(msg.is_extended_frame)} fd={int(m['fd'])} "
+          f"len={msg.length} dir={fr['dir'].lower()} period_us={fr['period_us']} timeout_us={fr['timeout_us']} "
+          f"nsig={len(m['sigs'])}\n")
+        for sg, pn, safe in zip(m["sigs"], fr["plant"], fr["safe"]):
+            (name, unit, start, length, order, typ, mux, mux_val, scale, offset, lo, hi) = sg
+            w(f"sig {t_str(name)} plant={t_str(pn)} start={start} len={length} order={T_ORDER[order]} "
+              f"type={T_TYPE[typ]} mux={T_MUX[mux]} mux_val={mux_val} scale={t_num(scale)} offset={t_num(offset)} "
+              f"min={t_num(lo)} max={t_num(hi)} safe={t_num(safe)} unit={t_str(unit, quote=unit is not None)}\n")
+            nsig += 1
+    w(f"\nend frames={len(frames)} signals={nsig}\n")
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(prog="hk_dbc2c.py", description=__doc__.split("\n\n")[0],
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("dbc")
     ap.add_argument("--plant", help="the plant's signals: hilkit dbc PLANT --json > FILE")
-    ap.add_argument("--out", help="the header (default: standard output)")
+    ap.add_argument("--out", help="the header (default: standard output, unless --table is given)")
+    ap.add_argument("--table", help="the run-time table (hilkit run --can-table; ports/socketcan/hk_can_table.h)")
     ap.add_argument("--name", help="prefix of the C names (default hk_dbc_<file stem>)")
     ap.add_argument("--rename", action="append", metavar="DBC=PLANT")
     ap.add_argument("--rename-file")
@@ -314,14 +393,21 @@ def main(argv=None):
     except Refusal as e:
         print(f"hk_dbc2c.py: {args.dbc}: {e}", file=sys.stderr)
         return 1
+    import io
+    texts = []
+    if args.table:
+        buf = io.StringIO()
+        write_table(args, msgs, frames, plant, buf)
+        texts.append((args.table, buf.getvalue()))
     if args.out:
-        import io
         buf = io.StringIO()
         write_header(args, msgs, frames, plant, buf)
-        with open(args.out, "w") as f:
-            f.write(buf.getvalue())
-    else:
+        texts.append((args.out, buf.getvalue()))
+    elif not args.table:
         write_header(args, msgs, frames, plant, sys.stdout)
+    for path, text in texts:
+        with open(path, "w") as f:
+            f.write(text)
     return 0
 
 
