@@ -17,26 +17,39 @@ else()
 endif()
 
 # the live options of hilkit run: every bad option or value refused with exit code 2 and a
-# message naming it; a provider liblcm cannot create refused with exit code 1 and the reason
+# message naming it; a provider liblcm cannot create refused with exit code 1 and the reason.
+# A case: "name|exit code|regular expression|arguments separated by ^"
 if(TARGET hilkit)
   set(hk_sh ${PROJECT_SOURCE_DIR}/tests/p_lcmrun/expect_exit.sh)
-  foreach(case
-      "pace|2|--pace bogus: expected realtime, afap or lockstep|--pace;bogus"
-      "iorate|2|not a whole number of steps h|--io-rate;3000"
-      "iorate_range|2|--io-rate 0: expected a number in|--io-rate;0"
-      "safe_name|2|servo has no external input nope|--safe;nope=1"
-      "safe_range|2|safe value 1e[+]06 of input u_a is outside its range|--safe;u_a=1e6"
-      "prefix|2|only letters, digits and '_'|--prefix;bad-prefix"
-      "url|1|lcm_create[(].bogus://x.[)] failed|--url;bogus://x;--start-timeout;0"
-      "csv|2|a live run .* writes its log with --log|--lcm;--out;x.csv"
-      "log|2|cannot open ./nonexistent-dir/x.lcmlog.: No such file|--url;memq://;--log;/nonexistent-dir/x.lcmlog")
+  set(hk_live_cases
+      "pace|2|--pace bogus: expected realtime, afap or lockstep|--pace^bogus"
+      "iorate|2|not a whole number of steps h|--io-rate^3000"
+      "iorate_range|2|--io-rate 0: expected a number in|--io-rate^0"
+      "safe_name|2|servo has no external input nope|--safe^nope=1"
+      "safe_range|2|safe value 1e[+]06 of input u_a is outside its range|--safe^u_a=1e6"
+      "prefix|2|only letters, digits and '_'|--prefix^bad-prefix"
+      "url|1|lcm_create[(].bogus://x.[)] failed|--url^bogus://x^--start-timeout^0"
+      "csv|2|a live run .* writes its log with --log|--lcm^--out^x.csv"
+      "log|2|cannot open ./nonexistent-dir/x.lcmlog.: No such file|--url^memq://^--log^/nonexistent-dir/x.lcmlog")
+  if(TARGET hk_can_glue)
+    list(APPEND hk_live_cases
+      "can_fault|2|--can-fault bogus@1: expected KIND@T|--can^vcan0^--can-fault^bogus@1"
+      "can_fault_t|2|--can-fault busoff@x: expected KIND@T|--can^vcan0^--can-fault^busoff@x"
+      "can_needs|2|--can-table, --can-record and --can-fault need --can IFACE|--can-record^x.log"
+      "can_id|2|--can-base-id 0x20000000: expected an identifier|--can^vcan0^--can-base-id^0x20000000"
+      "can_table|2|--can-table /nonexistent.table: |--can^vcan0^--can-table^/nonexistent.table")
+    # a kernel without AF_CAN (this host: the CAN tests run in the QEMU guest), or one without
+    # the interface: the refusal says which
+    list(APPEND hk_live_cases
+      "can_nokernel|2|hilkit run: CAN: .*vcan0: |--can^vcan0^--lcm^off")
+  endif()
+  foreach(case ${hk_live_cases})
     string(REPLACE "|" ";" f "${case}")
     list(GET f 0 nm)
     list(GET f 1 rc)
     list(GET f 2 re)
     list(SUBLIST f 3 -1 args)
-    string(REPLACE ";" "|" args "${args}")
-    string(REPLACE "|" ";" args "${args}")
+    string(REPLACE "^" ";" args "${args}")
     add_test(NAME hilkit_live_${nm} COMMAND ${hk_sh} ${rc} "${re}"
       ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:hilkit> run servo
       --t 0.01 ${args})

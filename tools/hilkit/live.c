@@ -14,7 +14,9 @@ static const char *const live_opts[] = {"--lcm",         "--url",        "--pref
                                         "--io-rate",     "--speed",      "--timeout", "--log",
                                         "--safe",        "--status-rate", "--start-timeout",
                                         "--rt-priority", "--cpu",        "--overrun", "--catchup",
-                                        "--mlock",       NULL};
+                                        "--mlock",       "--can",        "--can-table", "--can-record",
+                                        "--can-play",    "--can-fd",     "--can-ext",  "--can-base-id",
+                                        "--can-period-ms", "--can-timeout-ms", "--can-fault", NULL};
 
 int hk_live_is_option(const char *a) {
   for (int i = 0; live_opts[i]; i++)
@@ -58,11 +60,36 @@ void hk_live_usage(FILE *f) {
           "  --mlock on|off     mlockall and pre-faulted stack (default on)\n"
           "  --overrun P        skip (default) or catchup\n"
           "  --catchup N        catch-up policy: missed periods run back to back at most (default 2)\n"
-          "  --t S              simulated duration; 0 runs until SIGINT/SIGTERM\n");
+          "  --t S              simulated duration; 0 runs until SIGINT/SIGTERM\n"
+          "CAN (SocketCAN, beside LCM or alone with --lcm off; hilkit dbc PLANT writes the DBC):\n"
+          "  --can IFACE        the plant's frames on a CAN interface (e.g. vcan0); the inputs\n"
+          "                     the mapping carries come from CAN, LCM feeds the others\n"
+          "  --can-table FILE   the mapping from a table made from any DBC by\n"
+          "                     tools/dbc/hk_dbc2c.py DBC --plant JSON --table FILE (default:\n"
+          "                     the plant's default mapping, as hilkit dbc PLANT writes it)\n"
+          "  --can-fd on|off    default mapping: CAN FD frames of up to 64 bytes (default off)\n"
+          "  --can-ext on|off   default mapping: 29-bit identifiers (default off)\n"
+          "  --can-base-id N    default mapping: first identifier (default 0x100)\n"
+          "  --can-period-ms P  default mapping: frame period (default: 1 ms)\n"
+          "  --can-timeout-ms T default mapping: receive timeout to safe values (default 100)\n"
+          "  --can-record FILE  write the CAN traffic as a candump log (canplayer, cantools)\n"
+          "  --can-play FILE    feed the inputs from a candump log by simulated time\n"
+          "                     (instead of the bus; --can may then be left out)\n"
+          "  --can-fault K@T[:N] at plant time T inject: error (an error frame), busoff (N\n"
+          "                     periods), drop (the next N frames), delay (frames by N\n"
+          "                     periods); repeatable\n");
 }
 
 #ifdef HK_HAVE_LCM_RUN
 #include "hk_lcm_run.h"
+#ifdef HK_HAVE_CAN_GLUE
+#include "hk_can_glue.h"
+#include "hk_can_table.h"
+static hk_can_glue G;
+static hk_can_glue_config GC;
+static hk_can_table T;
+static hk_can_map TM;
+#endif
 
 static hk_lcm_runner R;
 
@@ -110,6 +137,12 @@ int hk_live_run(const hk_plant *p, hk_system *s, const char *method, double t_en
   hk_live_prefix(p->name, c.port.prefix, sizeof c.port.prefix);
   double rate = 1000, status_rate = 10, timeout = -1, v;
   int mlock = 1;
+#ifdef HK_HAVE_CAN_GLUE
+  int can = 0;
+  const char *can_table = NULL;
+  hk_can_glue_config_default(&GC);
+  GC.iface = NULL;
+#endif
   for (int i = 0; i + 1 < argc; i += 2) {
     const char *a = argv[i], *val = argv[i + 1];
     if (!strcmp(a, "--lcm")) {
@@ -184,8 +217,74 @@ int hk_live_run(const hk_plant *p, hk_system *s, const char *method, double t_en
     } else if (!strcmp(a, "--catchup")) {
       if (num(a, val, 0, 1000, &v) || v != floor(v)) return 2;
       c.px.catchup_max = (uint32_t)v;
+    } else if (!strncmp(a, "--can", 5)) {
+#ifdef HK_HAVE_CAN_GLUE
+      int on = 0;
+      if (!strcmp(a, "--can")) {
+        GC.iface = val;
+        can = 1;
+      } else if (!strcmp(a, "--can-table")) {
+        can_table = val;
+      } else if (!strcmp(a, "--can-record")) {
+        GC.record = val;
+      } else if (!strcmp(a, "--can-play")) {
+        GC.play = val;
+        can = 1;
+      } else if (!strcmp(a, "--can-fd")) {
+        if (onoff(a, val, &on)) return 2;
+        GC.map_opts.fd = on;
+      } else if (!strcmp(a, "--can-ext")) {
+        if (onoff(a, val, &on)) return 2;
+        GC.map_opts.ext = on;
+      } else if (!strcmp(a, "--can-base-id")) {
+        char *end;
+        errno = 0;
+        unsigned long id = strtoul(val, &end, 0);
+        if (errno || end == val || *end || id > 0x1FFFFFFFul) {
+          fprintf(stderr, "hilkit run: --can-base-id %s: expected an identifier 0..0x1FFFFFFF\n", val);
+          return 2;
+        }
+        GC.map_opts.base_id = (uint32_t)id;
+      } else if (!strcmp(a, "--can-period-ms")) {
+        if (num(a, val, 0.001, 60000, &v)) return 2;
+        GC.map_opts.period_us = (uint32_t)(v * 1000 + 0.5);
+      } else if (!strcmp(a, "--can-timeout-ms")) {
+        if (num(a, val, 0, 3.6e6, &v)) return 2;
+        GC.map_opts.timeout_us = (uint32_t)(v * 1000 + 0.5);
+      } else if (!strcmp(a, "--can-fault")) {
+        static const char *kinds[] = {"error", "busoff", "drop", "delay"};
+        const char *at = strchr(val, '@');
+        int kind = -1;
+        for (int q = 0; at && q < 4; q++)
+          if ((size_t)(at - val) == strlen(kinds[q]) && !strncmp(val, kinds[q], strlen(kinds[q])))
+            kind = q;
+        char *end = NULL;
+        double tf = at ? strtod(at + 1, &end) : -1;
+        unsigned long nn = 1;
+        if (end && *end == ':') nn = strtoul(end + 1, &end, 10);
+        if (kind < 0 || !end || *end || !(tf >= 0) || GC.nfault >= HK_CAN_GLUE_MAX_FAULTS) {
+          fprintf(stderr, "hilkit run: --can-fault %s: expected KIND@T[:N] with KIND error, busoff, "
+                          "drop or delay, T >= 0 s (at most %d)\n", val, HK_CAN_GLUE_MAX_FAULTS);
+          return 2;
+        }
+        GC.fault[GC.nfault].kind = (hk_can_fault_kind)kind;
+        GC.fault[GC.nfault].t = tf;
+        GC.fault[GC.nfault].n = (uint32_t)nn;
+        GC.nfault++;
+      }
+#else
+      fprintf(stderr, "hilkit run: %s: this build has no SocketCAN port\n", a);
+      return 2;
+#endif
     }
   }
+#ifdef HK_HAVE_CAN_GLUE
+  if (!can && (can_table || GC.record || GC.nfault)) {
+    fprintf(stderr, "hilkit run: --can-table, --can-record and --can-fault need --can IFACE "
+                    "(or --can-play FILE)\n");
+    return 2;
+  }
+#endif
   c.px.lock_memory = mlock;
   c.px.period = 1.0 / rate;
   double spp = c.px.period / s->h;
@@ -207,6 +306,28 @@ int hk_live_run(const hk_plant *p, hk_system *s, const char *method, double t_en
   c.status_period = 1.0 / status_rate;
   if (c.status_period < c.px.period) c.status_period = c.px.period;
 
+#ifdef HK_HAVE_CAN_GLUE
+  if (can) {
+    GC.h = s->h;
+    GC.period = c.px.period;
+    if (can_table) {
+      hk_msg m;
+      m.text[0] = 0;
+      if (hk_can_table_load(&T, can_table, &m) != HK_OK ||
+          hk_can_table_bind(&T, &TM, s, p->name, &m) != HK_OK) {
+        fprintf(stderr, "hilkit run: --can-table %s: %s\n", can_table, m.text);
+        return 2;
+      }
+      fprintf(stderr, "hilkit run: %s\n", m.text);
+      GC.map = &TM;
+    }
+    if (hk_can_glue_start(&G, s, p->name, &GC) != HK_OK) {
+      fprintf(stderr, "hilkit run: CAN: %s\n", G.msg.text);
+      return 2;
+    }
+    c.extra = hk_can_glue_port(&G);
+  }
+#endif
   struct sigaction sa;
   memset(&sa, 0, sizeof sa);
   sa.sa_handler = on_signal;
@@ -221,12 +342,21 @@ int hk_live_run(const hk_plant *p, hk_system *s, const char *method, double t_en
             c.px.pace == HK_PX_LOCKSTEP ? "lockstep" : c.px.pace == HK_PX_AFAP ? "afap" : "realtime",
             1.0 / c.px.period, s->h, c.log_path ? ", log " : "", c.log_path ? c.log_path : "");
   hk_status st = hk_lcm_run(&R, s, &c);
+#ifdef HK_HAVE_CAN_GLUE
+  if (c.extra) hk_can_glue_stop(&G);
+#endif
   const hk_px_exec *ex = &R.ex;
   const hk_px_status *xs = &ex->st;
   if (st != HK_OK && xs->periods == 0) {
     fprintf(stderr, "hilkit run: %s: %s\n", hk_status_name(st), R.msg.text);
     return st == HK_EINVAL ? 2 : 1;
   }
+#ifdef HK_HAVE_CAN_GLUE
+  if (c.extra) {
+    printf("CAN: ");
+    hk_can_glue_summary(stdout, &G);
+  }
+#endif
   printf("run: %s %s, %llu periods of %g s (%llu steps) to t = %.6g s\n", p->name, method,
          (unsigned long long)xs->periods, c.px.period, (unsigned long long)s->n, hk_sys_time(s));
   printf("TET per period: min %.4f ms, mean %.4f ms, p99 %.4f ms, max %.4f ms (period %.4g ms)\n",
