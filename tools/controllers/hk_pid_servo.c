@@ -54,37 +54,22 @@
 
 #include "hilkit_channel_desc_t.h"
 #include "hk_lcm_msg.h"
+#include "hk_pid_law.h"
 
-/* ---- options ---- */
+/* ---- options (the law's in hk_pid_law.h) ---- */
 
 typedef struct hk_pid_opts {
   const char *url, *prefix;
-  double kp, ki, kd, tf, umax;
-  double iband, idead;           /* integrate only while idead < |e| < iband */
-  int square;                   /* 0: step, 1: square wave */
-  double amp, period, t0;
-  double settle, t_stop, idle;
+  double t_stop, idle;
   int64_t drop_step;
   int quiet;
 } hk_pid_opts;
-
-/* ---- controller state (everything the law and the figures need) ---- */
-
-typedef struct hk_pid {
-  int started;
-  double t_prev, y_prev, d, i;
-  double r_prev;
-  /* figures */
-  int64_t periods, dups, dropped;
-  double sum_e2, final_e, final_y;
-  double t_change, y_change, r_change, max_settled, peak;
-  double t_rise10, t_rise90, t_out; /* -1: not yet */
-} hk_pid;
 
 static volatile sig_atomic_t g_stop;
 static void on_signal(int sig) { (void)sig; g_stop = 1; }
 
 static hk_pid_opts O;
+static hk_pid_law L;
 static hk_pid S;
 static lcm_t *g_lcm;
 static char g_ch_cmd[96];
@@ -96,77 +81,10 @@ static int g_done;
 static int64_t g_last_step = -1;
 static struct timespec g_last_rx;
 
-static double ref_at(double t) {
-  if (t < O.t0)
-    return 0.0;
-  if (!O.square)
-    return O.amp;
-  double ph = fmod(t - O.t0, O.period);
-  return ph < 0.5 * O.period ? O.amp : -O.amp;
-}
+static double ref_at(double t) { return hk_pid_ref(&L, t); }
 
-/* one period of the law; returns u (same expressions, same order as pid_servo.py) */
-static double pid_update(double t, double y) {
-  double r = ref_at(t);
-  double e = r - y;
-  if (!S.started) {
-    S.started = 1;
-    S.y_prev = y;
-    S.t_prev = t;
-    S.d = 0.0;
-    S.i = 0.0;
-    S.r_prev = r;
-    S.t_change = t;
-    S.y_change = y;
-    S.r_change = r;
-    S.max_settled = 0.0;
-    S.peak = 0.0;
-    S.t_rise10 = S.t_rise90 = S.t_out = -1.0;
-  }
-  double dt = t - S.t_prev;
-  if (dt > 0.0)
-    S.d = (O.tf * S.d + (y - S.y_prev)) / (O.tf + dt);
-  double v = O.kp * e + S.i - O.kd * S.d;
-  double u = v > O.umax ? O.umax : (v < -O.umax ? -O.umax : v);
-  double ae = fabs(e);
-  if (dt > 0.0 && ae > O.idead && ae < O.iband &&
-      !((v > O.umax && e > 0.0) || (v < -O.umax && e < 0.0))) {
-    S.i = S.i + O.ki * e * dt;
-    S.i = S.i > O.umax ? O.umax : (S.i < -O.umax ? -O.umax : S.i);
-  }
-  S.t_prev = t;
-  S.y_prev = y;
-
-  /* figures of the last reference change */
-  if (r != S.r_prev) {
-    S.t_change = t;
-    S.y_change = y;
-    S.r_change = r;
-    S.max_settled = 0.0;
-    S.peak = 0.0;
-    S.t_rise10 = S.t_rise90 = S.t_out = -1.0;
-    S.r_prev = r;
-  }
-  double delta = S.r_change - S.y_change;
-  if (delta != 0.0) {
-    double frac = (y - S.y_change) / delta;
-    if (S.t_rise10 < 0.0 && frac >= 0.1)
-      S.t_rise10 = t;
-    if (S.t_rise90 < 0.0 && frac >= 0.9)
-      S.t_rise90 = t;
-    if (frac - 1.0 > S.peak)
-      S.peak = frac - 1.0;
-    if (fabs(e) > 0.02 * fabs(delta))
-      S.t_out = t;
-  }
-  if (t - S.t_change >= O.settle && fabs(e) > S.max_settled)
-    S.max_settled = fabs(e);
-  S.periods++;
-  S.sum_e2 += e * e;
-  S.final_e = e;
-  S.final_y = y;
-  return u;
-}
+/* one period of the law (hk_pid_law.h); returns u */
+static double pid_update(double t, double y) { return hk_pid_update(&L, &S, t, y); }
 
 /* ---- LCM handlers ---- */
 
@@ -243,68 +161,14 @@ static void usage(FILE *f) {
           "                    [--settle S] [--t S] [--idle S] [--drop-step N] [--quiet]\n");
 }
 
-static int num(const char *s, double *v) {
-  char *end;
-  errno = 0;
-  *v = strtod(s, &end);
-  return s[0] != '\0' && *end == '\0' && errno == 0 && isfinite(*v);
-}
+static int num(const char *s, double *v) { return hk_pid_num(s, v); }
 
-static int parse_ref(const char *s) {
-  char kind[16];
-  double a[3];
-  int n = 0;
-  const char *p = strchr(s, ':');
-  size_t kl = p ? (size_t)(p - s) : strlen(s);
-  if (kl >= sizeof kind)
-    return 0;
-  memcpy(kind, s, kl);
-  kind[kl] = '\0';
-  while (p && n < 3) {
-    char tok[64];
-    const char *q = strchr(p + 1, ':');
-    size_t tl = q ? (size_t)(q - p - 1) : strlen(p + 1);
-    if (tl >= sizeof tok)
-      return 0;
-    memcpy(tok, p + 1, tl);
-    tok[tl] = '\0';
-    if (!num(tok, &a[n++]))
-      return 0;
-    p = q;
-  }
-  if (p)
-    return 0;
-  if (!strcmp(kind, "step") && n <= 2) {
-    O.square = 0;
-    if (n > 0) O.amp = a[0];
-    if (n > 1) O.t0 = a[1];
-  } else if (!strcmp(kind, "square")) {
-    O.square = 1;
-    if (n > 0) O.amp = a[0];
-    if (n > 1) O.period = a[1];
-    if (n > 2) O.t0 = a[2];
-    if (!(O.period > 0.0))
-      return 0;
-  } else {
-    return 0;
-  }
-  return 1;
-}
+static int parse_ref(const char *s) { return hk_pid_parse_ref(&L, s); }
 
 int main(int argc, char **argv) {
   O.url = "udpm://239.255.76.67:7667?ttl=0";
   O.prefix = "HK_SERVO_";
-  O.kp = 30.0;
-  O.ki = 100.0;
-  O.kd = 0.8;
-  O.tf = 0.005;
-  O.iband = 0.05;
-  O.idead = 2.0 * 3.14159265358979323846 / 4096.0;
-  O.umax = 12.0;
-  O.amp = 1.0;
-  O.period = 2.0;
-  O.t0 = 0.1;
-  O.settle = 0.5;
+  hk_pid_law_default(&L);
   O.idle = 3.0;
   O.drop_step = -1;
   for (int k = 1; k < argc; k++) {
@@ -329,14 +193,14 @@ int main(int argc, char **argv) {
     else if (!strcmp(a, "--prefix")) O.prefix = v;
     else if (!strcmp(a, "--ref")) ok = parse_ref(v);
     else if (!(ok = num(v, &x))) {}
-    else if (!strcmp(a, "--kp")) O.kp = x;
-    else if (!strcmp(a, "--ki")) O.ki = x;
-    else if (!strcmp(a, "--kd")) O.kd = x;
-    else if (!strcmp(a, "--tf")) ok = (O.tf = x) >= 0.0;
-    else if (!strcmp(a, "--umax")) ok = (O.umax = x) > 0.0;
-    else if (!strcmp(a, "--iband")) ok = (O.iband = x) > 0.0;
-    else if (!strcmp(a, "--idead")) ok = (O.idead = x) >= 0.0;
-    else if (!strcmp(a, "--settle")) ok = (O.settle = x) >= 0.0;
+    else if (!strcmp(a, "--kp")) L.kp = x;
+    else if (!strcmp(a, "--ki")) L.ki = x;
+    else if (!strcmp(a, "--kd")) L.kd = x;
+    else if (!strcmp(a, "--tf")) ok = (L.tf = x) >= 0.0;
+    else if (!strcmp(a, "--umax")) ok = (L.umax = x) > 0.0;
+    else if (!strcmp(a, "--iband")) ok = (L.iband = x) > 0.0;
+    else if (!strcmp(a, "--idead")) ok = (L.idead = x) >= 0.0;
+    else if (!strcmp(a, "--settle")) ok = (L.settle = x) >= 0.0;
     else if (!strcmp(a, "--t")) ok = (O.t_stop = x) >= 0.0;
     else if (!strcmp(a, "--idle")) ok = (O.idle = x) > 0.0;
     else if (!strcmp(a, "--drop-step")) ok = x >= 0.0 && x == floor(x) && (O.drop_step = (int64_t)x) >= 0;
@@ -386,15 +250,8 @@ int main(int argc, char **argv) {
     }
   }
   lcm_destroy(g_lcm);
-  double rms = S.periods > 0 ? sqrt(S.sum_e2 / (double)S.periods) : 0.0;
-  double rise = S.t_rise10 >= 0.0 && S.t_rise90 >= 0.0 ? S.t_rise90 - S.t_rise10 : -1.0;
-  /* the last period outside the 2 % band; still outside at the end: not settled (-1) */
-  double settle = S.t_out < 0.0 ? 0.0 : (S.t_out == S.t_prev ? -1.0 : S.t_out - S.t_change);
-  printf("hk_pid_servo: periods=%lld dups=%lld dropped=%lld rms_e=%.6g max_e_settled=%.6g "
-         "final_e=%.6g final_y=%.6g rise_s=%.6g overshoot_pct=%.4g settle_s=%.6g kp=%g ki=%g "
-         "kd=%g tf=%g\n",
-         (long long)S.periods, (long long)S.dups, (long long)S.dropped, rms, S.max_settled,
-         S.final_e, S.final_y, rise, 100.0 * S.peak, settle, O.kp, O.ki, O.kd, O.tf);
+  hk_pid_print(stdout, "hk_pid_servo", &L, &S);
+  printf("\n");
   fflush(stdout);
   return 0;
 }
