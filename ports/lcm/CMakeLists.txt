@@ -24,7 +24,7 @@ find_path(HK_LCM_INCLUDE_DIR lcm/lcm_coretypes.h REQUIRED DOC "LCM headers (Debi
 find_library(HK_LCM_LIBRARY lcm REQUIRED DOC "liblcm (Debian: liblcm-dev)")
 
 set(HK_LCM_TYPES outputs_t command_t status_t param_request_t param_ack_t channel_desc_t
-  run_info_t)
+  run_info_t port_status_t)
 set(HK_LCM_PKG hilkit)
 set(gen_c ${CMAKE_CURRENT_BINARY_DIR}/gen/c)
 set(gen_py ${CMAKE_CURRENT_BINARY_DIR}/gen/py)

@@ -16,6 +16,7 @@
 #include "hilkit_channel_desc_t.h"
 #include "hilkit_command_t.h"
 #include "hilkit_outputs_t.h"
+#include "hilkit_port_status_t.h"
 #include "hilkit_param_request_t.h"
 #include "hilkit_status_t.h"
 
@@ -26,6 +27,8 @@
 #define HK_LCM_STATUS_SIZE 144
 /** Buffer for an encoded channel_desc_t (64 names and units of up to 63 bytes, and more). */
 #define HK_LCM_DESC_MAX 16384
+/** Buffer for an encoded port_status_t (port name and counter names up to 4 KiB). */
+#define HK_LCM_PORT_STATUS_MAX 8192
 /** Largest param_request_t a receiver accepts (name of MAX_NAME bytes, NUL included). */
 #define HK_LCM_PARAM_REQUEST_MAX (8 + 8 + 4 + HILKIT_PARAM_REQUEST_T_MAX_NAME + 8)
 

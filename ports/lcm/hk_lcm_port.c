@@ -202,6 +202,20 @@ static void publish(hk_lcm_port *p, const hk_px_msg *q) {
     cinc(p, rc == 0 ? CI(tx_ack) : CI(tx_fail));
     return;
   }
+  if (q->flags == HK_LCM_OUT_PORT) {
+    static char empty[1] = "";
+    hilkit_port_status_t ps;
+    memset(&ps, 0, sizeof ps);
+    ps.step = (int64_t)q->step;
+    ps.port = p->cfg.port_name ? (char *)p->cfg.port_name : empty;
+    ps.names = p->cfg.port_names ? (char *)p->cfg.port_names : empty;
+    ps.n = (int8_t)(q->n <= HK_PX_MAX_SIG ? q->n : HK_PX_MAX_SIG);
+    memcpy(ps.value, q->v, sizeof(double) * (size_t)ps.n);
+    int n = hilkit_port_status_t_encode(p->buf_port, 0, (int)sizeof p->buf_port, &ps);
+    rc = n < 0 ? -1 : lcm_publish(p->lcm, p->ch_port, p->buf_port, (unsigned)n);
+    cinc(p, rc == 0 ? CI(tx_port) : CI(tx_fail));
+    return;
+  }
   if (q->flags == HK_LCM_OUT_STATUS) {
     hilkit_status_t *s = &p->tx_st;
     hk_lcm_port_counts c = hk_lcm_port_get_counts(p);
@@ -306,6 +320,7 @@ hk_status hk_lcm_port_start(hk_lcm_port *p, const hk_lcm_port_config *cfg) {
   snprintf(p->ch_status, sizeof p->ch_status, "%sSTATUS", c->prefix);
   snprintf(p->ch_ack, sizeof p->ch_ack, "%sPARAM_ACK", c->prefix);
   snprintf(p->ch_desc, sizeof p->ch_desc, "%sDESC", c->prefix);
+  snprintf(p->ch_port, sizeof p->ch_port, "%sPORT_STATUS", c->prefix);
   p->lcm = lcm_create(c->url);
   if (!p->lcm) {
     if (strncmp(c->url, "udpm://", 7) == 0)

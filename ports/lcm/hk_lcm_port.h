@@ -46,7 +46,8 @@ typedef struct _lcm_t lcm_t;
 enum {
   HK_LCM_OUT_OUTPUTS = 0, /**< v[0..n-1] are outputs, published as outputs_t */
   HK_LCM_OUT_STATUS = 1,  /**< v[] holds the HK_LCM_ST_* slots, published as status_t */
-  HK_LCM_OUT_ACK = 2      /**< an acknowledgement (hk_lcm_ack_pack), published as param_ack_t */
+  HK_LCM_OUT_ACK = 2,     /**< an acknowledgement (hk_lcm_ack_pack), published as param_ack_t */
+  HK_LCM_OUT_PORT = 3     /**< v[0..n-1]: a second port's counters, published as port_status_t */
 };
 
 /** Bytes of an acknowledgement's message text carried in an hk_px_msg (NUL included). */
@@ -82,6 +83,8 @@ typedef struct hk_lcm_port_config {
    *  port, every string non-NULL; may be NULL (no DESC). */
   const hilkit_channel_desc_t *desc;
   int desc_ms;                    /**< DESC period [ms] (0: at start only) */
+  const char *port_name;          /**< PORT_STATUS: the second port's name (static); NULL: "" */
+  const char *port_names;         /**< PORT_STATUS: its counter names (static); NULL: "" */
 } hk_lcm_port_config;
 
 /** Receive counters: written by the I/O thread only, read from any thread (relaxed). */
@@ -102,6 +105,7 @@ typedef struct hk_lcm_port_counts {
   uint64_t tx_status;     /**< status_t published */
   uint64_t tx_ack;        /**< param_ack_t published (refusals here, and the real-time side's) */
   uint64_t tx_desc;       /**< channel_desc_t published */
+  uint64_t tx_port;       /**< port_status_t published */
   uint64_t tx_fail;       /**< lcm_publish returned an error */
   uint64_t loops;         /**< I/O loop iterations */
 } hk_lcm_port_counts;
@@ -114,7 +118,7 @@ typedef struct hk_lcm_port {
   hk_lcm_port_config cfg;
   char ch_cmd[HK_LCM_CHAN_LEN], ch_param[HK_LCM_CHAN_LEN];
   char ch_out[HK_LCM_CHAN_LEN], ch_status[HK_LCM_CHAN_LEN], ch_ack[HK_LCM_CHAN_LEN];
-  char ch_desc[HK_LCM_CHAN_LEN];
+  char ch_desc[HK_LCM_CHAN_LEN], ch_port[HK_LCM_CHAN_LEN];
   int64_t desc_next;  /* CLOCK_MONOTONIC ns of the next DESC */
   lcm_t *lcm;
   int wake_fd; /* eventfd: the real-time side's kick */
@@ -136,6 +140,7 @@ typedef struct hk_lcm_port {
   char ack_text[HK_MSG_LEN];
   uint8_t buf_ack[8 + 8 + 4 + 8 + 4 + HK_MSG_LEN];
   uint8_t buf_desc[HK_LCM_DESC_MAX];
+  uint8_t buf_port[HK_LCM_PORT_STATUS_MAX];
   hk_msg msg; /**< the last refusal, one line */
 } hk_lcm_port;
 

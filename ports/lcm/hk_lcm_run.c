@@ -147,7 +147,31 @@ static void handle_param(hk_lcm_runner *r) {
   }
 }
 
+/* the second port's counters: published on PORT_STATUS and logged */
+static void port_status(hk_lcm_runner *r) {
+  const hk_px_port *x = r->cfg.extra;
+  hk_px_msg *q = &r->m;
+  memset(q, 0, sizeof *q);
+  q->flags = HK_LCM_OUT_PORT;
+  q->step = r->sys->n;
+  q->n = x->status(x->ctx, q->v, HK_PX_MAX_SIG);
+  if (q->n > HK_PX_MAX_SIG) q->n = HK_PX_MAX_SIG;
+  if (r->port_on && hk_px_mbox_push(&r->out, q)) hk_lcm_port_kick(&r->port);
+  if (r->logging) {
+    static char empty[1] = "";
+    hilkit_port_status_t ps;
+    memset(&ps, 0, sizeof ps);
+    ps.step = (int64_t)q->step;
+    ps.port = x->name ? (char *)x->name : empty;
+    ps.names = x->status_names ? (char *)x->status_names : empty;
+    ps.n = (int8_t)q->n;
+    memcpy(ps.value, q->v, sizeof(double) * q->n);
+    log_put(r, r->ch_portst, hilkit_port_status_t_encode(r->buf, 0, (int)sizeof r->buf, &ps));
+  }
+}
+
 static void status(hk_lcm_runner *r) {
+  if (r->cfg.extra && r->cfg.extra->status) port_status(r);
   uint32_t mask = r->cfg.px.pace == HK_PX_LOCKSTEP ? r->stale_mask : r->wd.mask & r->lcm_inputs;
   if (r->cfg.extra && r->cfg.extra->stale) mask |= r->cfg.extra->stale(r->cfg.extra->ctx);
   hk_lcm_status_pack(&r->m, &r->ex, r->sys->st.saturations, mask);
@@ -379,6 +403,7 @@ hk_status hk_lcm_run(hk_lcm_runner *r, hk_system *s, const hk_lcm_run_config *cf
   chan(r->ch_status, c->port.prefix, "STATUS");
   chan(r->ch_param, c->port.prefix, "PARAM");
   chan(r->ch_ack, c->port.prefix, "PARAM_ACK");
+  chan(r->ch_portst, c->port.prefix, "PORT_STATUS");
   hk_px_mbox_init(&r->cmd);
   hk_px_mbox_init(&r->out);
   hk_px_mbox_init(&r->param);
@@ -434,6 +459,10 @@ hk_status hk_lcm_run(hk_lcm_runner *r, hk_system *s, const hk_lcm_run_config *cf
     pc.resolve = hk_lcm_run_resolve;
     pc.ctx = s;
     pc.desc = &r->desc;
+    if (c->extra) {
+      pc.port_name = c->extra->name;
+      pc.port_names = c->extra->status_names;
+    }
     if (pc.desc_ms == 0) pc.desc_ms = 1000;
     st = hk_lcm_port_start(&r->port, &pc);
     if (st != HK_OK) {

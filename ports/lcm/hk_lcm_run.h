@@ -16,8 +16,8 @@
  *   - log events: <prefix>RUN (run_info_t: plant, build, method, step, every parameter and
  *     input at start; the first event), DESC, OUTPUTS every period, COMMAND as received,
  *     INPUTS (command_t whose step is the step at which the values took effect, values as
- *     applied, SI), STATUS, PARAM (param_request_t as applied: "instance.param", value) and
- *     PARAM_ACK. With these a replay rebuilds the plant and re-simulates the run bit for bit.
+ *     applied, SI), STATUS, PARAM (param_request_t as applied: "instance.param", value),
+ *     PARAM_ACK, and PORT_STATUS (port_status_t: a second port's counters, with STATUS). With these a replay rebuilds the plant and re-simulates the run bit for bit.
  * A second port (cfg.extra, e.g. SocketCAN) feeds the inputs it names and sends the outputs it
  * carries in the same period; the LCM port then feeds the other inputs (the values a command
  * carries for the second port's inputs are ignored). Every input has exactly one source: with
@@ -94,7 +94,7 @@ typedef struct hk_lcm_runner {
   int handshake;                 /**< 1: a first command came before the first period */
   char ch_run[HK_LCM_CHAN_LEN], ch_desc[HK_LCM_CHAN_LEN], ch_out[HK_LCM_CHAN_LEN];
   char ch_cmd[HK_LCM_CHAN_LEN], ch_in[HK_LCM_CHAN_LEN], ch_status[HK_LCM_CHAN_LEN];
-  char ch_param[HK_LCM_CHAN_LEN], ch_ack[HK_LCM_CHAN_LEN];
+  char ch_param[HK_LCM_CHAN_LEN], ch_ack[HK_LCM_CHAN_LEN], ch_portst[HK_LCM_CHAN_LEN];
   /* DESC and run info storage (strings point here) */
   hilkit_channel_desc_t desc;
   char plant_name[HK_MAX_NAME];

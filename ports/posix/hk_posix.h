@@ -103,6 +103,10 @@ typedef struct hk_px_port {
   void (*tx)(void *ctx, uint64_t step, const double *out, uint32_t n);
   /** Its inputs now on their safe values (bits as in inputs); may be NULL. */
   uint32_t (*stale)(void *ctx);
+  /** Comma-separated names of the counters status() gives (static text); NULL: none. */
+  const char *status_names;
+  /** Its counters now into v[0 .. cap-1] (real-time thread, bounded); returns how many. */
+  uint32_t (*status)(void *ctx, double *v, uint32_t cap);
 } hk_px_port;
 
 /* ---- the executive ------------------------------------------------------------------- */

@@ -89,6 +89,34 @@ static hk_can_glue G;
 static hk_can_glue_config GC;
 static hk_can_table T;
 static hk_can_map TM;
+static hk_px_port XP; /* the glue's port, with its counters for PORT_STATUS */
+
+static const char can_status_names[] =
+    "rx_ok,rx_fed,rx_unexpected,rx_bad_len,rx_err_frames,err_busoff,err_restarted,"
+    "tx_frames,tx_ok,tx_drop_enobufs,tx_drop_eagain,tx_drop_other,tx_drop_injected,"
+    "tx_drop_busoff,tx_delayed,timeouts,stale_mask,sig_tx_clamp,sig_rx_clamp,play_frames,"
+    "rec_put,rec_dropped,faults_fired,inj_err,inj_busoff,inj_restarted,inj_drop,inj_delay";
+
+/* PORT_STATUS values, in the order of can_status_names (real-time thread, bounded) */
+static uint32_t can_status(void *ctx, double *v, uint32_t cap) {
+  const hk_can_glue_counts *k = hk_can_glue_counts_rt((const hk_can_glue *)ctx);
+  const double x[] = {(double)k->rx_ok, (double)k->rx_fed, (double)k->rx_unexpected,
+                      (double)k->rx_bad_len, (double)k->rx_err_frames,
+                      (double)k->rx_err[HK_CAN_ERRC_BUSOFF], (double)k->rx_err[HK_CAN_ERRC_RESTARTED],
+                      (double)k->tx_frames, (double)k->tx_ok,
+                      (double)k->tx_drop[HK_CAN_DROP_ENOBUFS], (double)k->tx_drop[HK_CAN_DROP_EAGAIN],
+                      (double)k->tx_drop[HK_CAN_DROP_OTHER], (double)k->tx_drop[HK_CAN_DROP_INJECTED],
+                      (double)k->tx_drop[HK_CAN_DROP_BUSOFF], (double)k->tx_delayed,
+                      (double)k->timeouts, (double)k->stale_mask, (double)k->sig_tx_clamp,
+                      (double)k->sig_rx_clamp, (double)k->play_frames, (double)k->rec_put,
+                      (double)k->rec_dropped, (double)k->faults_fired, (double)k->inj_err,
+                      (double)k->inj_busoff, (double)k->inj_restarted, (double)k->inj_drop,
+                      (double)k->inj_delay};
+  uint32_t n = (uint32_t)(sizeof x / sizeof x[0]);
+  if (n > cap) n = cap;
+  for (uint32_t i = 0; i < n; i++) v[i] = x[i];
+  return n;
+}
 #endif
 
 static hk_lcm_runner R;
@@ -325,7 +353,10 @@ int hk_live_run(const hk_plant *p, hk_system *s, const char *method, double t_en
       fprintf(stderr, "hilkit run: CAN: %s\n", G.msg.text);
       return 2;
     }
-    c.extra = hk_can_glue_port(&G);
+    XP = *hk_can_glue_port(&G);
+    XP.status_names = can_status_names;
+    XP.status = can_status;
+    c.extra = &XP;
   }
 #endif
   struct sigaction sa;
