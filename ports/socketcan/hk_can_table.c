@@ -136,7 +136,7 @@ static int parse_uint(const char *s, uint64_t max, uint64_t *out) {
   for (; *s; s++) {
     int d = hexdig(*s);
     if (d < 0 || (unsigned)d >= base) return -1;
-    if (v > (max - (uint64_t)d) / base) return -1;
+    if ((uint64_t)d > max || v > (max - (uint64_t)d) / base) return -1; /* v * base + d > max */
     v = v * base + (uint64_t)d;
   }
   *out = v;
@@ -232,9 +232,10 @@ static hk_status get_str(rd *r, const fields *fs, int i, const char **out) {
 static hk_status short_frame(rd *r, const char *now) {
   const hk_can_table *t = r->t;
   const hk_can_msg *m = &t->msg[r->cur];
-  return bad(r, HK_EINVAL, "%s, but frame %s (line %lu) has nsig=%u and %d sig line%s so far", now, m->name,
-             (unsigned long)t->frame_line[r->cur], (unsigned)m->nsig, m->nsig - r->left,
-             m->nsig - r->left == 1 ? "" : "s");
+  /* m->nsig counts the sig lines read so far */
+  return bad(r, HK_EINVAL, "%s, but frame %s (line %lu) has nsig=%d and %u sig line%s so far", now, m->name,
+             (unsigned long)t->frame_line[r->cur], (int)m->nsig + r->left, (unsigned)m->nsig,
+             m->nsig == 1 ? "" : "s");
 }
 
 /* a frame whose signals are all read: the whole layout */
@@ -320,7 +321,6 @@ static hk_status line_sig(rd *r) {
                (unsigned long)t->frame_line[t->nframe - 1], (unsigned)pm->nsig);
   }
   hk_can_msg *m = &t->msg[r->cur];
-  hk_can_frame_def *d = &t->frame[r->cur];
   const char *name;
   hk_status st = name_of(r, "signal", &name);
   if (st != HK_OK) return st;
@@ -380,7 +380,6 @@ static hk_status line_sig(rd *r) {
   t->safe[i] = safe;
   t->nsig++;
   m->nsig++;
-  (void)d;
   if (--r->left == 0) return frame_done(r);
   return HK_OK;
 }
