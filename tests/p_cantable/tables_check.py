@@ -244,7 +244,7 @@ text = open(os.path.join(WORK, "odd.table")).read()
 if 'unit="\\xc2\\xb0C"' not in text or 'unit="N m"' not in text:
     fail(f"odd.table: units not quoted and escaped as expected:\n{text}")
 check_table("odd", os.path.join(WORK, "odd.table"), odd)
-data = bytes.fromhex("e803640000ff0000")
+data = bytes.fromhex("e80364ff80000000")
 r = subprocess.run([XCHECK, "decode"], input=f"D Temps {data.hex()}\n", capture_output=True, text=True,
                    env=dict(os.environ, HK_CAN_TABLE=os.path.join(WORK, "odd.table")))
 ref = cantools.database.load_file(odd, strict=True).get_message_by_name("Temps").decode(data, decode_choices=False)
