@@ -276,7 +276,7 @@ static hk_status line_frame(rd *r) {
       (st = get_uint(r, fs, 5, UINT32_MAX, &period)) != HK_OK ||
       (st = get_uint(r, fs, 6, UINT32_MAX, &timeout)) != HK_OK)
     return st;
-  if (get_uint(r, fs, 7, UINT64_MAX, &nsig) != HK_OK) return HK_EINVAL;
+  if (get_uint(r, fs, 7, UINT32_MAX, &nsig) != HK_OK) return HK_EINVAL;
   if (nsig > HK_CAN_MAX_MSG_SIGS)
     return bad(r, HK_ENOSPACE, "%s: nsig=%s (at most %d signals in a frame)", what, fs->val[7], HK_CAN_MAX_MSG_SIGS);
   if ((uint64_t)t->nsig + nsig > HK_CAN_TABLE_MAX_SIGS)

@@ -1,7 +1,12 @@
 # The CAN mapping's text table (ports/socketcan/hk_can_table.h): hk_can_table builds on host and
 # ARM Linux (every scalar build), so test_p_cantable runs there. Its tables were written by
-# tools/dbc/hk_dbc2c.py --table (regenerate: see tables_check.py, which checks they are still
-# the tool's output) from tests/p_cansig's DBCs and from servo_bench.dbc / servo_fb.dbc here.
+# tools/dbc/hk_dbc2c.py --table from tests/p_cansig's DBCs and from servo_bench.dbc / servo_fb.dbc
+# here; test_p_cantable_tables checks they are still its output. Regenerate (S = ../p_cansig,
+# servo.json = `hilkit dbc servo --json`):
+#   hk_dbc2c.py $S/layouts.dbc --table layouts.table
+#   hk_dbc2c.py $S/servo_ctl.dbc --plant servo.json --rename voltage_cmd=u_a --node SERVO --table servo_ctl.table
+#   hk_dbc2c.py servo_bench.dbc --plant servo.json --rename-file servo_bench.rename --all-inputs --table servo_bench.table
+#   hk_dbc2c.py servo_fb.dbc --plant servo.json --strict --table servo_fb.table
 if(NOT TARGET hk_can_table)
   return()
 endif()
