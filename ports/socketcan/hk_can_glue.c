@@ -49,7 +49,11 @@ hk_status hk_can_glue_start(hk_can_glue *g, const hk_system *s, const char *plan
     hk_msgf(&g->msg, "CAN: neither an interface nor a candump log to play");
     return HK_EINVAL;
   }
-  double h = c->h > 0 ? c->h : s->h, per = c->period > 0 ? c->period : h;
+  double h = s->h, per = c->period > 0 ? c->period : h;
+  if (c->h > 0 && fabs(c->h - s->h) > 1e-12 * s->h) {
+    hk_msgf(&g->msg, "CAN: step h = %g s given, the system's is %g s", c->h, s->h);
+    return HK_EINVAL;
+  }
   uint64_t spp = whole(per, h);
   if (!(h > 0) || !isfinite(per) || spp == 0) {
     hk_msgf(&g->msg, "CAN: the I/O period %g s is not a whole number of steps h = %g s", per, h);

@@ -99,7 +99,8 @@ typedef struct hk_can_glue_config {
   hk_can_map_opts map_opts; /**< the default mapping's options (base id, ext, fd, period, timeout) */
   const hk_can_map *map;    /**< a mapping already bound to the system (copied; what it points to
                                  must outlive the glue), or NULL: the plant's default */
-  double h, period;         /**< integration step and I/O period [s]; 0: the system's h, one step */
+  double h, period;         /**< integration step (0 or the system's h) and I/O period [s] (0: one
+                                 step); frame periods are whole numbers of I/O periods */
   const char *record;       /**< candump log of the traffic sent and received, NULL: none */
   const char *play;         /**< candump log whose frames (by simulated time) feed the inputs
                                  instead of the bus, NULL: none */

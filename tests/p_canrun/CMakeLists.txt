@@ -39,3 +39,20 @@ foreach(c loop faults canplayer bad lcm)
   set_tests_properties(test_p_canrun_${c} PROPERTIES ENVIRONMENT "${env}" LABELS can RESOURCE_LOCK hk_vcan
     SKIP_RETURN_CODE 77 TIMEOUT 300)
 endforeach()
+
+# no allocation on the real-time thread (the glue's rx and tx, the runner, the recorder, the
+# player, the socket, the fault plan): the allocator hooked (tests/support/hk_heapwatch.c), not
+# under the sanitizers, whose allocator is ASan's
+if(NOT HK_SANITIZE)
+  add_executable(test_p_canrun_nh test_p_canrun.c ../support/hk_heapwatch.c)
+  target_link_libraries(test_p_canrun_nh PRIVATE hk_can_glue hk_lcm_run hk_models hk_kernel hk_testutil hk_options
+    ${CMOCKA_LIBRARIES} m)
+  target_include_directories(test_p_canrun_nh PRIVATE ${CMOCKA_INCLUDE_DIRS} ${PROJECT_SOURCE_DIR}/tests/p_can)
+  target_compile_definitions(test_p_canrun_nh PRIVATE HK_HEAPWATCH)
+  add_dependencies(test_p_canrun_nh hk_pid_servo_can hilkit)
+  add_test(NAME test_p_canrun_noheap_play COMMAND test_p_canrun_nh play)
+  set_tests_properties(test_p_canrun_noheap_play PROPERTIES ENVIRONMENT "${env}" TIMEOUT 120)
+  add_test(NAME test_p_canrun_noheap_faults COMMAND test_p_canrun_nh faults)
+  set_tests_properties(test_p_canrun_noheap_faults PROPERTIES ENVIRONMENT "${env}" LABELS can
+    RESOURCE_LOCK hk_vcan SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()

@@ -38,6 +38,9 @@
 #include "hk_plant.h"
 #include "hk_test.h"
 #include "plants/plants.h"
+#ifdef HK_HEAPWATCH
+#include "hk_heapwatch.h"
+#endif
 
 extern char **environ;
 
@@ -137,6 +140,18 @@ static void glue_start(const hk_can_glue_config *gc) {
   W.stale = w_stale;
 }
 
+#ifdef HK_HEAPWATCH
+/* the real-time thread must not allocate between its first and last period */
+static void arm(void *ctx) {
+  (void)ctx;
+  hk_heap_thread_armed = 1;
+}
+static void disarm(void *ctx) {
+  (void)ctx;
+  hk_heap_thread_armed = 0;
+}
+#endif
+
 /* run the runner with the glue's (wrapped) port: pace, periods, LCM (memq://) or not */
 static hk_status run(hk_px_pace pace, uint64_t periods, int lcm) {
   static hk_lcm_run_config c;
@@ -153,8 +168,19 @@ static hk_status run(hk_px_pace pace, uint64_t periods, int lcm) {
   if (lcm) snprintf(c.port.url, sizeof c.port.url, "memq://");
   c.start_timeout = 0;
   c.extra = &W;
+#ifdef HK_HEAPWATCH
+  c.on_start = arm;
+  c.on_end = disarm;
+  unsigned long before = hk_heap_armed_calls;
+#endif
   double t0 = now_s();
   hk_status st = hk_lcm_run(&R, &sys, &c);
+#ifdef HK_HEAPWATCH
+  unsigned long rt_calls = hk_heap_armed_calls - before;
+  print_message("%s: allocator calls on the real-time thread during the run: %lu (all threads: %lu)\n", g_case,
+                rt_calls, hk_heap_total_calls);
+  assert_int_equal(rt_calls, 0);
+#endif
   double wall = now_s() - t0;
   const hk_px_status *xs = &R.ex.st;
   print_message("%s: run %s, %llu periods in %.2f s wall (speed %g), overruns %llu, skipped %llu, TET p99 %.3f ms\n",
