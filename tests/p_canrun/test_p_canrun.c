@@ -116,6 +116,14 @@ static double q(const hk_can_msg *m, double v) {
   return round((v - m->sig[0].offset) / sc) * sc + m->sig[0].offset;
 }
 
+/* a frame of message m carrying u in its first signal, from the test's own raw socket s */
+static void send_u(int s, const hk_can_msg *m, double u) {
+  uint8_t d[8];
+  hk_can_frame_zero(m, d);
+  hk_can_pack(m, &u, d, NULL);
+  hk_raw_send(s, m->id, m->len, d);
+}
+
 static void setup_servo(void) {
   memset(&T, 0, sizeof T);
   assert_int_equal(hk_plant_setup(&hk_plant_servo, &sys, HK_RK4, 1e-4, NULL, HK_GUARD_STOP), HK_OK);
@@ -621,12 +629,9 @@ static void test_bad(void **state) {
   glue_start(&gc);
   int s = hk_raw_open("vcan0", false, true);
   const hk_can_msg *m = G.map.frame[0].msg;
-  uint8_t d[8];
-  double u = 2.5, big = 3.75;
-  hk_can_frame_zero(m, d);
-  hk_can_pack(m, &u, d, NULL);
-  hk_raw_send(s, m->id, m->len, d);                            /* good: u_a = 2.5 */
-  uint8_t d2[8];
+  double big = 3.75;
+  send_u(s, m, 2.5);                                           /* good: u_a = 2.5 */
+  uint8_t d2[8] = {0};
   hk_can_pack(m, &big, d2, NULL);
   hk_raw_send(s, m->id, 2, d2);                                /* wrong DLC */
   hk_raw_send(s, m->id, 8, d2);                                /* wrong DLC */
@@ -661,11 +666,7 @@ static void test_lcm(void **state) {
   glue_start(&gc);
   int s = hk_raw_open("vcan0", false, false);
   const hk_can_msg *m = G.map.frame[0].msg;
-  uint8_t d[8];
-  double u = 1.5;
-  hk_can_frame_zero(m, d);
-  hk_can_pack(m, &u, d, NULL);
-  hk_raw_send(s, m->id, m->len, d);
+  send_u(s, m, 1.5);
   hk_status st = run(HK_PX_AFAP, 50, 1);
   glue_end();
   assert_int_equal(st, HK_OK);
@@ -696,7 +697,7 @@ static void test_lcm(void **state) {
   assert_non_null(strstr(R.msg.text, "CAN vcan0"));
   setup_servo();
   glue_start(&gc);
-  hk_raw_send(s, m->id, m->len, d); /* not in this map: filtered by the kernel */
+  send_u(s, m, 1.5); /* not in this map: filtered by the kernel */
   st = run(HK_PX_AFAP, 50, 1);
   close(s);
   glue_end();

@@ -141,6 +141,21 @@ static inline int hk_pid_num(const char *s, double *v) {
   return s[0] != '\0' && *end == '\0' && errno == 0 && isfinite(*v);
 }
 
+/** A law option a (--kp --ki --kd --tf --umax --iband --idead --settle) with its value x: 1 when
+ *  a is one of them (*ok = 0 for a value out of its range), 0 when it is not. */
+static inline int hk_pid_law_option(hk_pid_law *L, const char *a, double x, int *ok) {
+  if (!strcmp(a, "--kp")) L->kp = x;
+  else if (!strcmp(a, "--ki")) L->ki = x;
+  else if (!strcmp(a, "--kd")) L->kd = x;
+  else if (!strcmp(a, "--tf")) *ok = (L->tf = x) >= 0.0;
+  else if (!strcmp(a, "--umax")) *ok = (L->umax = x) > 0.0;
+  else if (!strcmp(a, "--iband")) *ok = (L->iband = x) > 0.0;
+  else if (!strcmp(a, "--idead")) *ok = (L->idead = x) >= 0.0;
+  else if (!strcmp(a, "--settle")) *ok = (L->settle = x) >= 0.0;
+  else return 0;
+  return 1;
+}
+
 /** Parse --ref step[:AMP[:T0]] | square[:AMP[:PERIOD[:T0]]] into L; 0 when malformed. */
 static inline int hk_pid_parse_ref(hk_pid_law *L, const char *s) {
   char kind[16];

@@ -9,7 +9,8 @@
  * PROFILE: step[:AMP[:T0]] (default step:1:0.1, a step to AMP rad at plant time T0) or
  * square[:AMP[:PERIOD[:T0]]] (0 before T0, then +AMP for half a period, -AMP for the other).
  *
- * The law, per outputs_t at plant time t (dt = t - t of the previous one answered):
+ * The law (tools/controllers/hk_pid_law.h, shared with hk_pid_servo_can), per outputs_t at
+ * plant time t (dt = t - t of the previous one answered):
  *   e = r(t) - y,  d = (tf d + (y - y_prev)) / (tf + dt)  (derivative on measurement through
  *   1/(tf s + 1), backward Euler), v = kp e + i - kd d,  u = clamp(v, -umax, umax),
  *   i += ki e dt only while idead < |e| < iband and unless u is clamped with e driving it
@@ -193,14 +194,7 @@ int main(int argc, char **argv) {
     else if (!strcmp(a, "--prefix")) O.prefix = v;
     else if (!strcmp(a, "--ref")) ok = parse_ref(v);
     else if (!(ok = num(v, &x))) {}
-    else if (!strcmp(a, "--kp")) L.kp = x;
-    else if (!strcmp(a, "--ki")) L.ki = x;
-    else if (!strcmp(a, "--kd")) L.kd = x;
-    else if (!strcmp(a, "--tf")) ok = (L.tf = x) >= 0.0;
-    else if (!strcmp(a, "--umax")) ok = (L.umax = x) > 0.0;
-    else if (!strcmp(a, "--iband")) ok = (L.iband = x) > 0.0;
-    else if (!strcmp(a, "--idead")) ok = (L.idead = x) >= 0.0;
-    else if (!strcmp(a, "--settle")) ok = (L.settle = x) >= 0.0;
+    else if (hk_pid_law_option(&L, a, x, &ok)) {}
     else if (!strcmp(a, "--t")) ok = (O.t_stop = x) >= 0.0;
     else if (!strcmp(a, "--idle")) ok = (O.idle = x) > 0.0;
     else if (!strcmp(a, "--drop-step")) ok = x >= 0.0 && x == floor(x) && (O.drop_step = (int64_t)x) >= 0;

@@ -116,14 +116,7 @@ int main(int argc, char **argv) {
     } else if (!(ok = hk_pid_num(v, &x))) {
     } else if (!strcmp(a, "--period-us")) ok = x >= 1 && x <= 1e7 && x == floor(x) && (mo.period_us = (uint32_t)x) > 0;
     else if (!strcmp(a, "--speed")) ok = (speed = x) > 0;
-    else if (!strcmp(a, "--kp")) L.kp = x;
-    else if (!strcmp(a, "--ki")) L.ki = x;
-    else if (!strcmp(a, "--kd")) L.kd = x;
-    else if (!strcmp(a, "--tf")) ok = (L.tf = x) >= 0.0;
-    else if (!strcmp(a, "--umax")) ok = (L.umax = x) > 0.0;
-    else if (!strcmp(a, "--iband")) ok = (L.iband = x) > 0.0;
-    else if (!strcmp(a, "--idead")) ok = (L.idead = x) >= 0.0;
-    else if (!strcmp(a, "--settle")) ok = (L.settle = x) >= 0.0;
+    else if (hk_pid_law_option(&L, a, x, &ok)) {}
     else if (!strcmp(a, "--t")) ok = (t_stop = x) >= 0.0;
     else if (!strcmp(a, "--idle")) ok = (idle = x) > 0.0;
     else {
