@@ -56,3 +56,8 @@ if(NOT HK_SANITIZE)
   set_tests_properties(test_p_canrun_noheap_faults PROPERTIES ENVIRONMENT "${env}" LABELS can
     RESOURCE_LOCK hk_vcan SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()
+
+# the main program itself on vcan0: hilkit run servo --can vcan0 --lcm off with the CAN controller
+add_test(NAME test_p_canrun_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_loop.sh)
+set_tests_properties(test_p_canrun_cli PROPERTIES ENVIRONMENT "${env}" LABELS can RESOURCE_LOCK hk_vcan
+  TIMEOUT 300)
