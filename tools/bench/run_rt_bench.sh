@@ -201,7 +201,7 @@ lb_x=$(load1)
 "$pxb" "$secs" 1000 >"$tmp/pxb.txt" 2>&1 || true
 x50=$(field_after "$tmp/pxb.txt" '^wake-up latency' p50); x99=$(field_after "$tmp/pxb.txt" '^wake-up latency' p99)
 xmax=$(field_after "$tmp/pxb.txt" '^wake-up latency' max)
-echo "  hk_px_bench $secs 1000 (load $lb_x): p50 $x50  p99 $x99  max $xmax us; $(grep '^periods' "$tmp/pxb.txt" | cut -d' ' -f1-6)"
+echo "  hk_px_bench $secs 1000 (load $lb_x): p50 $x50  p99 $x99  max $xmax us; $(awk '/^periods/ { print $1, $2 ",", $3, $4 ",", $5, $6 }' "$tmp/pxb.txt")"
 grep '^hk_px_bench:' "$tmp/pxb.txt" | sed 's/^/    /'
 row "b cyclictest 1 kHz wake-up p50 / p99 / max [us]" "$c50 / $c99 / $cmax" "$lb_c" "cyclictest -m -p 80 -i 1000 -l $((secs * 1000)) -q -h 5000"
 row "b executive 1 kHz wake-up p50 / p99 / max [us]" "$x50 / $x99 / $xmax" "$lb_x" "hk_px_bench $secs 1000"
@@ -214,7 +214,7 @@ echo "   a whole period late is not one: its deadlines are skipped. cyclictest h
 echo "   late wake-ups are all of the second kind: the strict verdict adds the servo's periods woken a"
 echo "   period or more late, counted by hk_lcm_rtt_probe --pace realtime --lcm off, the same runner)"
 best=none
-best_strict=none
+best_strict=none  # "none": already the lowest rate fails
 fail=0
 fail_strict=0
 for r in 1000 2000 5000 10000 20000; do
@@ -250,8 +250,9 @@ for r in 1000 2000 5000 10000 20000; do
   row "c $r Hz: cyclictest late (of samples)" "$klate (of $ktot)" "$l_c" "cyclictest -m -p 80 -i $per_us -l $((secs * r)) -q -h 5000"
   if [ "$r" -eq 1000 ]; then tet1=$tet99; tet1_load=$l_s; fi
 done
-echo "  highest rate at which it and every lower rate pass: overruns <= cyclictest's late wake-ups: $best Hz; woken late + overruns <= late: $best_strict Hz"
-row "c highest rate: overruns <= late; + woken late" "$best Hz; $best_strict Hz" "-" "(the rows above)"
+hz() { if [ "$1" = none ]; then echo "none (the lowest rate fails)"; else echo "$1 Hz"; fi; }
+echo "  highest rate at which it and every lower rate pass: overruns <= cyclictest's late wake-ups: $(hz $best); woken late + overruns <= late: $(hz $best_strict)"
+row "c highest rate: overruns <= late; + woken late" "$(hz $best); $(hz $best_strict)" "-" "(the rows above)"
 echo
 
 # ---- d. TET p99 vs a fifth of the period at 1 kHz ----
