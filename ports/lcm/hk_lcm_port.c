@@ -97,9 +97,11 @@ static void on_command(const lcm_recv_buf_t *rb, const char *ch, void *u) {
   q->n = n;
   q->flags = 0;
   memcpy(q->v, m->value, sizeof(double) * n);
-  if (hk_px_mbox_push(p->cfg.cmd, q))
+  if (hk_px_mbox_push(p->cfg.cmd, q)) {
     cinc(p, CI(cmd_ok));
-  else
+    uint64_t one = 1;
+    if (write(p->cmd_fd, &one, sizeof one) < 0) { /* EAGAIN: saturated, the reader is awake */ }
+  } else
     cinc(p, CI(dropped));
 }
 
@@ -290,6 +292,7 @@ hk_status hk_lcm_port_start(hk_lcm_port *p, const hk_lcm_port_config *cfg) {
   }
   memset(p, 0, sizeof *p);
   p->wake_fd = -1;
+  p->cmd_fd = -1;
   p->cfg = *cfg;
   hk_lcm_port_config *c = &p->cfg;
   c->url[HK_LCM_URL_LEN - 1] = 0;
@@ -347,10 +350,12 @@ hk_status hk_lcm_port_start(hk_lcm_port *p, const hk_lcm_port_config *cfg) {
   atomic_init(&p->stop, 0);
   atomic_init(&p->call_state, 0);
   p->wake_fd = eventfd(0, EFD_NONBLOCK | EFD_CLOEXEC);
-  if (p->wake_fd < 0 || lcm_get_fileno(p->lcm) < 0) {
+  p->cmd_fd = eventfd(0, EFD_NONBLOCK | EFD_CLOEXEC);
+  if (p->wake_fd < 0 || p->cmd_fd < 0 || lcm_get_fileno(p->lcm) < 0) {
     hk_msgf(&p->msg, "LCM port: eventfd or lcm_get_fileno failed");
     if (p->wake_fd >= 0) close(p->wake_fd);
-    p->wake_fd = -1;
+    if (p->cmd_fd >= 0) close(p->cmd_fd);
+    p->wake_fd = p->cmd_fd = -1;
     lcm_destroy(p->lcm);
     p->lcm = NULL;
     return HK_ESTATE;
@@ -360,7 +365,8 @@ hk_status hk_lcm_port_start(hk_lcm_port *p, const hk_lcm_port_config *cfg) {
   if (pthread_create(&p->thread, NULL, io_main, p) != 0) {
     hk_msgf(&p->msg, "LCM port: pthread_create failed");
     close(p->wake_fd);
-    p->wake_fd = -1;
+    close(p->cmd_fd);
+    p->wake_fd = p->cmd_fd = -1;
     lcm_destroy(p->lcm);
     p->lcm = NULL;
     return HK_ESTATE;
@@ -375,7 +381,8 @@ void hk_lcm_port_stop(hk_lcm_port *p) {
   hk_lcm_port_kick(p);
   pthread_join(p->thread, NULL);
   close(p->wake_fd);
-  p->wake_fd = -1;
+  close(p->cmd_fd);
+  p->wake_fd = p->cmd_fd = -1;
   lcm_destroy(p->lcm); /* also frees the subscriptions */
   p->lcm = NULL;
   p->running = 0;

@@ -122,6 +122,7 @@ typedef struct hk_lcm_port {
   int64_t desc_next;  /* CLOCK_MONOTONIC ns of the next DESC */
   lcm_t *lcm;
   int wake_fd; /* eventfd: the real-time side's kick */
+  int cmd_fd;  /**< eventfd written after each command pushed (the lockstep wait's wait_fd) */
   pthread_t thread;
   int running;
   atomic_int stop;

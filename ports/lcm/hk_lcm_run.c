@@ -6,6 +6,7 @@
 #include <stdio.h>
 #include <string.h>
 #include <time.h>
+#include <unistd.h>
 
 #include "hilkit_param_ack_t.h"
 #include "hilkit_param_request_t.h"
@@ -36,6 +37,10 @@ int hk_lcm_run_resolve(void *sys, const char *dotted) {
 void hk_lcm_run_stop(hk_lcm_runner *r) {
   r->stop_flag = 1;
   hk_px_stop(&r->ex);
+  /* a lockstep wait asleep on the command eventfd: wake it (write is async-signal-safe) */
+  int fd = r->ex.cfg.wait_fd;
+  uint64_t one = 1;
+  if (fd > 0 && write(fd, &one, sizeof one) < 0) { /* saturated: it is awake */ }
 }
 
 /* ---- the log (real-time thread: bounded, no allocation) ---- */
@@ -472,6 +477,8 @@ hk_status hk_lcm_run(hk_lcm_runner *r, hk_system *s, const hk_lcm_run_config *cf
       return st;
     }
     r->port_on = 1;
+    /* lockstep: the wait sleeps on the port's command eventfd instead of polling */
+    if (c->px.pace == HK_PX_LOCKSTEP) r->ex.cfg.wait_fd = r->port.cmd_fd;
     if (c->start_timeout > 0) handshake(r);
   }
 
@@ -481,6 +488,7 @@ hk_status hk_lcm_run(hk_lcm_runner *r, hk_system *s, const hk_lcm_run_config *cf
   if (c->on_end) c->on_end(c->hook_ctx);
   hk_px_rt_release(&r->ex);
   status(r); /* the final counters, published and logged */
+  r->ex.cfg.wait_fd = -1; /* the port's eventfd closes below: no late signal may write it */
   if (r->port_on) {
     /* let the I/O thread publish what is queued (bounded wait) */
     for (int w = 0; w < 200 && hk_px_mbox_count(&r->out) > 0; w++) {

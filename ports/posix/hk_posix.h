@@ -157,6 +157,8 @@ typedef struct hk_px_config {
   hk_px_watchdog watchdog;/**< lockstep: inputs after a timeout */
   double safe[HK_PX_MAX_SIG]; /**< safe values of the external inputs, SI */
   double poll;            /**< lockstep: sleep between mailbox polls [s] (0: yield) */
+  int wait_fd;            /**< lockstep: an eventfd the command producer writes after each
+                               push; > 0: sleep on it (ppoll) instead of polling; -1: none */
   int rt_priority;        /**< SCHED_FIFO priority 1..99 asked for, 0: none */
   int cpu;                /**< CPU to pin the calling thread to, -1: none */
   int lock_memory;        /**< mlockall(MCL_CURRENT | MCL_FUTURE) and pre-fault the stack */

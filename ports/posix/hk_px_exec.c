@@ -3,6 +3,7 @@
 #include <errno.h>
 #include <fcntl.h>
 #include <math.h>
+#include <poll.h>
 #include <pthread.h>
 #include <sched.h>
 #include <stdio.h>
@@ -53,6 +54,7 @@ void hk_px_config_default(hk_px_config *c) {
   c->watchdog = HK_PX_HOLD;
   c->poll = 20e-6;
   c->cpu = -1;
+  c->wait_fd = -1;
 }
 
 void hk_px_clear_stats(hk_px_exec *ex) {
@@ -225,7 +227,17 @@ static int64_t lockstep_wait(hk_px_exec *ex, uint64_t n) {
       ex->st.cmd_stale++;
     }
     if (t >= limit || atomic_load_explicit(&ex->stop, memory_order_relaxed)) break;
-    if (poll > 0) {
+    if (c->wait_fd > 0) {
+      /* asleep until the producer signals a push (or the deadline): a push after the look
+       * above leaves the eventfd readable, so none is missed */
+      int64_t left = limit - t;
+      struct timespec ts = {(time_t)(left / 1000000000), (long)(left % 1000000000)};
+      struct pollfd pf = {c->wait_fd, POLLIN, 0};
+      if (ppoll(&pf, 1, &ts, NULL) > 0) {
+        uint64_t v;
+        if (read(c->wait_fd, &v, sizeof v) < 0) { /* EAGAIN: already taken */ }
+      }
+    } else if (poll > 0) {
       int64_t w = t + poll < limit ? t + poll : limit;
       sleep_until(ex, w);
     } else {
