@@ -4,7 +4,8 @@
 #      lockstep` closed by hk_pid_servo) beside the minimal liblcm ping-pong between two
 #      processes (tools/bench/lcm/hk_lcm_pingpong) run right before and after it in the same
 #      network namespace, and their ratio; with the breakdown (hk_lcm_rtt_probe: the same run
-#      with the executive's lockstep poll at 0; hk_lcm_hops: the port's in-process hops alone);
+#      polling the mailbox every 20 us as before the wait on the command eventfd, spinning on
+#      it, the RT thread at normal priority; hk_lcm_hops: the port's in-process hops alone);
 #   b. the executive's wake-up latency (ports/posix hk_px_bench, 1 kHz) beside cyclictest at
 #      the same period, one after the other (never concurrently: on two cores each would be
 #      the other's noise); both SCHED_FIFO 80, mlockall, /dev/cpu_dma_latency held at 0,
@@ -135,7 +136,8 @@ plant() { # plant TAG CMD...: the plant (or the probe) closed by hk_pid_servo
 pp naive1
 pp dma1 --dma on
 plant hilkit "$hilkit" run servo --lcm on --pace lockstep --t $t_plant
-plant poll0 "$lb/hk_lcm_rtt_probe" --t $t_plant --poll 0
+plant poll20 "$lb/hk_lcm_rtt_probe" --t $t_plant --wait-fd off
+plant poll0 "$lb/hk_lcm_rtt_probe" --t $t_plant --wait-fd off --poll 0
 plant rtprio0 "$lb/hk_lcm_rtt_probe" --t $t_plant --rt-priority 0
 pp dma2 --dma on
 pp naive2
@@ -157,8 +159,11 @@ else
 fi
 echo "  plant (hilkit run servo --lcm on --pace lockstep --t $t_plant, hk_pid_servo; load $pl_load):"
 echo "    round trip p50 $pl50  p99 $pl99  max $plmax us   [$(grep '^commands' "$tmp/plant.hilkit.txt" | cut -d';' -f1)]"
+pr20=$(grep '^hk_lcm_rtt_probe:' "$tmp/plant.poll20.txt" || true)
+echo "  the same run polling the mailbox every 20 us instead of asleep on the command eventfd (hk_lcm_rtt_probe --wait-fd off; load $(sed -n 's/^load //p' "$tmp/plant.poll20.txt")):"
+echo "    round trip p50 $(echo "$pr20" | kv p50_us)  p99 $(echo "$pr20" | kv p99_us)  max $(echo "$pr20" | kv max_us) us"
 pr=$(grep '^hk_lcm_rtt_probe:' "$tmp/plant.poll0.txt" || true)
-echo "  the same run with the executive's lockstep poll at 0 (hk_lcm_rtt_probe --poll 0; load $(sed -n 's/^load //p' "$tmp/plant.poll0.txt")):"
+echo "  the same run spinning on the mailbox (hk_lcm_rtt_probe --wait-fd off --poll 0; load $(sed -n 's/^load //p' "$tmp/plant.poll0.txt")):"
 echo "    round trip p50 $(echo "$pr" | kv p50_us)  p99 $(echo "$pr" | kv p99_us)  max $(echo "$pr" | kv max_us) us"
 pr0=$(grep '^hk_lcm_rtt_probe:' "$tmp/plant.rtprio0.txt" || true)
 echo "  the same run with the real-time thread at normal priority (hk_lcm_rtt_probe --rt-priority 0; load $(sed -n 's/^load //p' "$tmp/plant.rtprio0.txt")):"
@@ -182,7 +187,8 @@ row "a plant round trip p50 / p99 [us]" "$pl50 / $pl99" "$pl_load" "hilkit run s
 row "a ping-pong naive p50 / p99 [us] (before; after)" "${P50[naive1]} / ${P99[naive1]}; ${P50[naive2]} / ${P99[naive2]}" "${PLOAD[naive1]}; ${PLOAD[naive2]}" "hk_lcm_pingpong ping --n $n_rtt"
 row "a ping-pong dma 0 p50 / p99 [us] (before; after)" "${P50[dma1]} / ${P99[dma1]}; ${P50[dma2]} / ${P99[dma2]}" "${PLOAD[dma1]}; ${PLOAD[dma2]}" "hk_lcm_pingpong ping --n $n_rtt --dma on"
 row "a ratio plant / ping-pong p50, p99 (naive; dma 0)" "$r50n, $r99n; $r50d, $r99d" "$pl_load" "(aim: within 1.2)"
-row "a plant, lockstep poll 0: p50 / p99 [us]" "$(echo "$pr" | kv p50_us) / $(echo "$pr" | kv p99_us)" "$(sed -n 's/^load //p' "$tmp/plant.poll0.txt")" "hk_lcm_rtt_probe --t $t_plant --poll 0 + hk_pid_servo"
+row "a plant, polling every 20 us: p50 / p99 [us]" "$(echo "$pr20" | kv p50_us) / $(echo "$pr20" | kv p99_us)" "$(sed -n 's/^load //p' "$tmp/plant.poll20.txt")" "hk_lcm_rtt_probe --t $t_plant --wait-fd off + hk_pid_servo"
+row "a plant, spinning (poll 0): p50 / p99 [us]" "$(echo "$pr" | kv p50_us) / $(echo "$pr" | kv p99_us)" "$(sed -n 's/^load //p' "$tmp/plant.poll0.txt")" "hk_lcm_rtt_probe --t $t_plant --wait-fd off --poll 0 + hk_pid_servo"
 row "a plant, RT thread SCHED_OTHER: p50 / p99 [us]" "$(echo "$pr0" | kv p50_us) / $(echo "$pr0" | kv p99_us)" "$(sed -n 's/^load //p' "$tmp/plant.rtprio0.txt")" "hk_lcm_rtt_probe --t $t_plant --rt-priority 0 + hk_pid_servo"
 for m in kick fdwait spin; do
   h=$(grep '^hk_lcm_hops: mode' "$tmp/hops.$m.txt" || true)

@@ -10,10 +10,9 @@
  *         io_main does; measures hop 1, the kick to the I/O thread's wake-up
  * spin    the responder spins on the mailbox (no wake-up): hop 1 is ~0, the round trip is the
  *         lockstep wait's own discovery delay
- * fdwait  as kick, and the responder also writes a second eventfd after pushing the command;
- *         the executive's sleep between looks (hk_px_clock.sleep_until) is a ppoll() on it
- *         until the deadline, with --poll raised to 1 ms: the lockstep wait woken by the
- *         command instead of looking every 20 us (the change proposed for ports/, emulated)
+ * fdwait  as kick, and the responder also writes a second eventfd after pushing the command,
+ *         on which the lockstep wait sleeps (hk_px_config.wait_fd, as hk_lcm_run sets it to the
+ *         port's cmd_fd) instead of looking every --poll
  * Per period: hop 1 = responder awake - outputs handed over; discovery = command taken (the
  * executive's post callback) - command pushed; rtt = the executive's own histogram.
  * Prints min/p50/p99/p99.9/max/mean in us of each and one key=value line:
@@ -21,7 +20,7 @@
  *   disc_p50_us= disc_p99_us= misses=
  * Printed, never asserted.
  */
-#define _GNU_SOURCE /* pthread_setaffinity_np, ppoll */
+#define _GNU_SOURCE /* pthread_setaffinity_np */
 #include <errno.h>
 #include <poll.h>
 #include <pthread.h>
@@ -88,19 +87,6 @@ static int post(void *ctx, hk_px_exec *e) {
   (void)ctx, (void)e;
   hk_px_hist_add(&h_disc, hk_px_now() - atomic_load_explicit(&g_t_push, memory_order_relaxed));
   return 0;
-}
-
-/* fdwait: the lockstep wait sleeps on the command's eventfd until the deadline */
-static void sleep_fd(void *ctx, int64_t t) {
-  (void)ctx;
-  int64_t d = t - hk_px_now();
-  if (d <= 0) return;
-  struct timespec ts = {(time_t)(d / 1000000000LL), (long)(d % 1000000000LL)};
-  struct pollfd f = {g_cmd_fd, POLLIN, 0};
-  if (ppoll(&f, 1, &ts, NULL) > 0) {
-    uint64_t v;
-    if (read(g_cmd_fd, &v, sizeof v) < 0) { /* EAGAIN */ }
-  }
 }
 
 static void *responder(void *arg) {
@@ -202,10 +188,7 @@ int main(int argc, char **argv) {
   c.cpu = cpu;
   c.lock_memory = 1;
   c.dma_latency = 1;
-  if (g_mode == MODE_FDWAIT) {
-    c.clock.sleep_until = sleep_fd;
-    c.poll = 1e-3;
-  }
+  if (g_mode == MODE_FDWAIT) c.wait_fd = g_cmd_fd;
   if (poll_s >= 0) c.poll = poll_s;
   if (hk_px_init(&ex, &sys, &c) != HK_OK) {
     fprintf(stderr, "executive: %s\n", ex.msg.text);

@@ -5,10 +5,12 @@
  *
  *   hk_lcm_rtt_probe [--t S] [--io-rate HZ] [--h S] [--url U] [--prefix P] [--poll S]
  *                    [--rt-priority N] [--cpu N] [--io-priority N] [--io-cpu N] [--dma on|off]
- *                    [--pace lockstep|realtime] [--lcm on|off]
+ *                    [--pace lockstep|realtime] [--lcm on|off] [--wait-fd on|off]
  *
- * --poll S       the executive's lockstep poll period hk_px_config.poll (default 20e-6, the
- *                executive's default; 0: sched_yield between looks)
+ * --wait-fd      on (default, as hk_lcm_run does): the lockstep wait sleeps on the port's
+ *                command eventfd (hk_px_config.wait_fd); off: it polls the mailbox every --poll
+ * --poll S       with --wait-fd off, the lockstep poll period hk_px_config.poll (default 20e-6,
+ *                the executive's default; 0: sched_yield between looks)
  * --rt-priority  SCHED_FIFO of the real-time thread (default 80, as hilkit run; 0: none)
  * --cpu N        pin the real-time thread (default: none, as hilkit run)
  * --io-priority  SCHED_FIFO of the port's I/O thread, set from outside once the run starts
@@ -42,7 +44,7 @@
 
 static hk_system sys;
 static hk_lcm_runner R;
-static int g_io_prio, g_io_cpu = -1;
+static int g_io_prio, g_io_cpu = -1, g_wait_fd = 1;
 
 static int num(const char *s, double lo, double hi, double *v) {
   char *end;
@@ -54,6 +56,7 @@ static int num(const char *s, double lo, double hi, double *v) {
 /* on the real-time thread just before the first period: the port's I/O thread exists now */
 static void on_start(void *ctx) {
   (void)ctx;
+  if (!g_wait_fd) R.ex.cfg.wait_fd = -1; /* back to polling every cfg.poll */
   if (g_io_cpu >= 0) {
     cpu_set_t set;
     CPU_ZERO(&set);
@@ -97,7 +100,8 @@ int main(int argc, char **argv) {
     const char *a = argv[i];
     if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
       printf("usage: hk_lcm_rtt_probe [--t S] [--io-rate HZ] [--url U] [--prefix P] [--poll S]\n"
-             "       [--rt-priority N] [--cpu N] [--io-priority N] [--io-cpu N] [--dma on|off]\n");
+             "       [--rt-priority N] [--cpu N] [--io-priority N] [--io-cpu N] [--dma on|off]\n"
+             "       [--pace lockstep|realtime] [--lcm on|off] [--h S] [--wait-fd on|off]\n");
       return 0;
     }
     if (i + 1 >= argc) {
@@ -114,6 +118,9 @@ int main(int argc, char **argv) {
     } else if (!strcmp(a, "--lcm")) {
       ok = !strcmp(val, "on") || !strcmp(val, "off");
       c.lcm = !strcmp(val, "on");
+    } else if (!strcmp(a, "--wait-fd")) {
+      ok = !strcmp(val, "on") || !strcmp(val, "off");
+      g_wait_fd = !strcmp(val, "on");
     } else if (!strcmp(a, "--dma")) {
       ok = !strcmp(val, "on") || !strcmp(val, "off");
       c.px.dma_latency = !strcmp(val, "on");
@@ -177,18 +184,18 @@ int main(int argc, char **argv) {
   const hk_px_hist *h = &ex->rtt;
   hk_lcm_port_counts pc = hk_lcm_port_get_counts(&R.port);
   double loops = (double)pc.loops / (double)ex->st.periods;
-  printf("servo lockstep via hk_lcm_run on %s, %llu periods; poll %.1f us, RT SCHED_FIFO %d cpu %d, "
+  printf("servo lockstep via hk_lcm_run on %s, %llu periods; wait %s, poll %.1f us, RT SCHED_FIFO %d cpu %d, "
          "I/O thread SCHED_FIFO %d cpu %d\n",
          c.port.url[0] ? c.port.url : HK_LCM_DEFAULT_URL, (unsigned long long)ex->st.periods,
-         c.px.poll * 1e6, c.px.rt_priority, c.px.cpu, g_io_prio, g_io_cpu);
+         g_wait_fd ? "on the command eventfd" : "polling", c.px.poll * 1e6, c.px.rt_priority, c.px.cpu, g_io_prio, g_io_cpu);
   printf("round trip: min %.1f  p50 %.1f  p99 %.1f  p99.9 %.1f  max %.1f  mean %.1f us; misses %llu; "
          "I/O loops per period %.2f\n",
          (double)h->min_ns / 1e3, q_us(h, 0.5), q_us(h, 0.99), q_us(h, 0.999),
          (double)h->max_ns / 1e3, hk_px_hist_mean(h) / 1e3, (unsigned long long)ex->st.wd_misses, loops);
   printf("hk_lcm_rtt_probe: n=%llu misses=%llu p50_us=%.1f p99_us=%.1f p999_us=%.1f max_us=%.1f "
-         "mean_us=%.1f poll_us=%.1f rt_prio=%d io_prio=%d loops=%.2f\n",
+         "mean_us=%.1f wait_fd=%d poll_us=%.1f rt_prio=%d io_prio=%d loops=%.2f\n",
          (unsigned long long)h->n, (unsigned long long)ex->st.wd_misses, q_us(h, 0.5), q_us(h, 0.99),
-         q_us(h, 0.999), (double)h->max_ns / 1e3, hk_px_hist_mean(h) / 1e3, c.px.poll * 1e6,
+         q_us(h, 0.999), (double)h->max_ns / 1e3, hk_px_hist_mean(h) / 1e3, g_wait_fd, c.px.poll * 1e6,
          c.px.rt_priority, g_io_prio, loops);
   return st == HK_OK ? 0 : 1;
 }
