@@ -1,0 +1,54 @@
+/* orifice.h - fixed orifice: the seed's regularised laminar-turbulent characteristic (H2) and
+ * the turbulent law (H1).
+ *
+ * Seed §4.2.2-4.2.3 (catalogue H1, H2), eqs (4.1)-(4.14):
+ *   H1 (4.1):  q = C_d A sqrt(2 dp/rho), applied as sgn(dp) C_d A sqrt(2|dp|/rho);
+ *   H2 (4.13): q = (3 nu Re_tr/4)(sqrt(pi)/2) sqrt(A) (A dp/F_tr)(3 - A dp/F_tr) for A dp <= F_tr,
+ *              (4.1) above, F_tr = 9 Re_tr^2 rho nu^2 pi/(32 C_d^2) (4.14), applied as an odd
+ *              function of dp (the catalogue's erratum-level hazard: the polynomial is wrong for
+ *              dp < 0).
+ * Inputs p_1, p_2 [Pa] (ports in bar: scale HK_HYD_P_SCALE). Output q [m^3/s] from 1 to 2 (port in
+ * L/min: scale HK_HYD_Q_SCALE); q feeds through from both. No state.
+ * Per-unit inside (hyd_util.h): d = (p_1 - p_2)/p_b, q* = q/q_b, q_b = C_d A sqrt(p_b/rho); the
+ * parameter p_b (the circuit's nominal supply pressure) only sets the bases. With the seed's oil
+ * F_tr = 1.98804 N: A = 1e-5 m^2 gives p_tr = 1.99 bar and a laminar slope at dp = 0 of
+ * C_l = 2 C_d^2 A D/(Re_tr mu) = 9.515e-10 m^3/(s Pa) (4.5), three times the slope at p_tr.
+ * Range: |p_1 - p_2| <= 1000 p_b keeps q* below 45 (Q15.16 holds it); q in L/min must stay below
+ * 32767 in the fixed build (A <~ 5e-3 m^2 at 200 bar).
+ * Hazards: a volume V fed by H2 has a pole near -beta C_l/V at dp = 0 (6.7e5 1/s for V = 1e-6 m^3,
+ * A = 1e-5 m^2): the node is stiff (rosenbrock2 or a merged volume). H1 has an infinite slope at
+ * dp = 0 and no partials: use it for analysis and tests only.
+ */
+#ifndef HK_ORIFICE_H
+#define HK_ORIFICE_H
+
+#include "hydraulics/hyd_util.h"
+
+/** Coefficients derived at init. */
+typedef struct hk_orifice {
+  hk_hyd_orif o; /**< per-unit constants of (4.13) */
+  hk_real pb;    /**< p_b in bar (port units): d = (p_1 - p_2)/pb */
+  hk_real ky;    /**< q_b in L/min: q [port] = ky q* */
+} hk_orifice;
+
+/** The regularised orifice H2 (4.13). */
+extern const hk_model_class hk_orifice_class;
+/** The turbulent orifice H1 (4.1), odd in dp; same parameters (nu, Re_tr unused). */
+extern const hk_model_class hk_orifice_turb_class;
+
+/** Outputs (q) of H2, uniform signature (hilkit compose); u = (p_1, p_2). */
+static inline void hk_orifice_y(const hk_orifice *p, const hk_real *x, const int32_t *d, const hk_real *u,
+                                hk_real *y) {
+  (void)x, (void)d;
+  hk_real dp = hk_div(hk_sub(u[0], u[1]), p->pb);
+  y[0] = hk_mul(p->ky, hk_hyd_orif_q(&p->o, HK_R(1), dp, NULL, NULL));
+}
+
+/** Outputs (q) of H1, uniform signature (hilkit compose); u = (p_1, p_2). */
+static inline void hk_orifice_turb_y(const hk_orifice *p, const hk_real *x, const int32_t *d, const hk_real *u,
+                                     hk_real *y) {
+  (void)x, (void)d;
+  y[0] = hk_mul(p->ky, hk_hyd_turb_q(HK_R(1), hk_div(hk_sub(u[0], u[1]), p->pb)));
+}
+
+#endif

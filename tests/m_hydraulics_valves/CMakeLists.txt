@@ -1,0 +1,9 @@
+# catalogue §5 valves (seed §4.2): H1/H2 orifice, H3-H5 valve4, H6 flow_control, H7 balance_valve,
+# and the servo_valve spool stage
+add_library(hv_common STATIC hv_common.c)
+target_link_libraries(hv_common PUBLIC hk_testutil hk_models hk_kernel hk_options)
+target_include_directories(hv_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMOCKA_INCLUDE_DIRS})
+
+foreach(t orifice)
+  hk_add_test(hv_${t} SOURCES test_hv_${t}.c BUILDS double float fixed LIBS hv_common)
+endforeach()
