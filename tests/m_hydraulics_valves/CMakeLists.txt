@@ -4,7 +4,7 @@ add_library(hv_common STATIC hv_common.c)
 target_link_libraries(hv_common PUBLIC hk_testutil hk_models hk_kernel hk_options)
 target_include_directories(hv_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMOCKA_INCLUDE_DIRS})
 
-foreach(t orifice valve4 servo_valve)
+foreach(t orifice valve4 servo_valve balance_valve)
   hk_add_test(hv_${t} SOURCES test_hv_${t}.c BUILDS double float fixed LIBS hv_common)
 endforeach()
 
