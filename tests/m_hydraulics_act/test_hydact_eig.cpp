@@ -3,13 +3,15 @@
 // w_h^2 = beta D_m^2/J (1/V1 + 1/V2) (H9), the viscous-friction correction (4.114), and the
 // valve-controlled motor under P control with the Figure 4.12 numbers (K_q/D_m = 40,
 // w_h = 400 rad/s, zeta_h = 0.1): the stability limit K_v = 2 zeta_h w_h (4.112) where the
-// closed loop has poles -2 zeta_h w_h and +-j w_h, and |L(j w_h)| = 0.5 at K_p = 1 (4.113).
+// closed loop has poles -2 zeta_h w_h and +-j w_h, and |L(j w_h)| = 0.5 at K_p = 1 (4.113);
+// the cylinder's w_h(x) (catalogue H10) and its mid-stroke symmetric form (4.118).
 #include <cmath>
 #include <cstdio>
 
 #include "hk_eig.hpp"
 extern "C" {
 #include "hk_test.h"
+#include "hydraulics/cylinder.h"
 #include "hydraulics/hyd_motor.h"
 }
 
@@ -152,10 +154,49 @@ static void test_loop_gain(void **) {
   hk_assert_close(g_1, 40, 0.02 * 40);
 }
 
+// H10: w_h(x)^2 = (beta/m)(A1^2/V1(x) + A2^2/V2(x)) (catalogue H10) from the Jacobian with the
+// ports blocked (q = 0), B = C = 0, at several strokes for the single-rod cylinder, and (4.118)
+// 4 beta A^2/(V_t m) at mid-stroke for the symmetric one
+static void cyl_pair(const hk_model_class *cls, const double *p, double xm, double A1, double A2, const char *what) {
+  hk_cylinder inst;
+  hk_msg msg;
+  assert_int_equal(cls->init(&inst, p, &msg), HK_OK);
+  double x[5] = {0.3, 0.4, xm / p[2], 0, 0}, u[3] = {0, 0, 0};
+  int32_t d[1] = {0};
+  // per-unit Jacobian (same eigenvalues): in SI its entries span 5e9 to 1e-4 (beta A/V against
+  // A/m) and the unbalanced EigenSolver loses three digits of w_h
+  std::vector<double> a(25), fu(15), yx(25), yu(15);
+  cls->partials(&inst, x, d, u, a.data(), fu.data(), yx.data(), yu.data());
+  double v1 = p[3] + A1 * xm, v2 = p[4] - A2 * xm;
+  double wh = std::sqrt(p[5] / p[8] * (A1 * A1 / v1 + A2 * A2 / v2));
+  expect_pair(nonzero(a, 5), wh, 0, 1e-9, what);
+}
+
+static void test_cylinder_wh(void **) {
+  // single-rod: A1 = 2e-3, A2 = 1e-3, L = 0.2, V10 = 3e-4, V20 = 2e-4, beta = 1e9, m = 10
+  const double p[14] = {2e-3, 1e-3, 0.2, 3e-4, 2e-4, 1e9, 0, 0, 10, 0, 1e7, 5e6, 1e7, 0};
+  const double xm[3] = {0, -0.09, 0.09};
+  for (int k = 0; k < 3; k++) cyl_pair(&hk_cylinder_class, p, xm[k], 2e-3, 1e-3, "H10 single-rod w_h(x)");
+  // symmetric, V10 = V20 = V_t/2 = 2e-4, A = A_p - A_r = 1e-3: (4.118) w_h^2 = 4 beta A^2/(V_t m)
+  const double ps[14] = {2e-3, 1e-3, 0.2, 2e-4, 2e-4, 1e9, 0, 0, 10, 0, 1e7, 5e6, 1e7, 0};
+  double wh = std::sqrt(4 * 1e9 * 1e-6 / (4e-4 * 10));
+  std::printf("H10 (4.118) symmetric mid-stroke: w_h = %.9g rad/s\n", wh);
+  cyl_pair(&hk_cylinder_sym_class, ps, 0, 1e-3, 1e-3, "H10 symmetric (4.118)");
+  hk_cylinder inst;
+  hk_msg msg;
+  assert_int_equal(hk_cylinder_sym_class.init(&inst, ps, &msg), HK_OK);
+  double x[5] = {0.3, 0.4, 0, 0, 0}, u[3] = {0, 0, 0};
+  int32_t d[1] = {0};
+  std::vector<double> a(25), fu(15), yx(25), yu(15);
+  hk_cylinder_sym_class.partials(&inst, x, d, u, a.data(), fu.data(), yx.data(), yu.data());
+  std::vector<cd> ev = nonzero(a, 5);
+  hk_assert_close(ev[1].imag(), wh, 1e-9 * wh);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_wh_fig412),    cmocka_unit_test(test_wh_unequal), cmocka_unit_test(test_wh_viscous),
-      cmocka_unit_test(test_p_loop_limit), cmocka_unit_test(test_loop_gain),
+      cmocka_unit_test(test_p_loop_limit), cmocka_unit_test(test_loop_gain),   cmocka_unit_test(test_cylinder_wh),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
