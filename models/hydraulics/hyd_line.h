@@ -36,8 +36,8 @@
  *   2 (c/h) h_t <= 2.8 (CFL-like), trapezoid or implicit midpoint (energy kept), rosenbrock2.
  *   Fixed point: the coefficients are hk_scoef (16 significant bits; trans_util.h). The
  *   derivatives are a_p (q_{i-1} - q_i) and a_q (p_{i-1} - p_i): keep omega times the wave
- *   amplitude (p.u.) below 3e4 and state differences below 16383 p.u.; a_p, a_q above 32767 (a short line with many sections)
- *   are refused at init, naming them. No cavitation floor: the line is linear about any
+ *   amplitude (p.u.) below 3e4 and state differences below 16383 p.u.; a_p, a_q or B above
+ *   32767 (a short line with many sections) are refused at init, naming them. No cavitation floor: the line is linear about any
  *   pressure level; a pressure floor belongs to the adjacent volume (H8).
  * Recommended: rk4 or rosenbrock2 with h_t <= h/c (e.g. 1e-4 s for the book's line, N = 3).
  */

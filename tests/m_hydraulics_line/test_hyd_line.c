@@ -2,7 +2,8 @@
  * conservation in the impedance form (closed line: stored fluid constant; with flows: its change
  * equals the integral of q_in - q_out), the energy balance E' = P_in - P_out - sum rho B h q^2/A
  * of each form at Heun's order, E conserved by implicit midpoint in a lossless closed line,
- * cross-build checks of the three forms, saturation beyond the envelope, parameters, partials.
+ * Example 68's two modes in the time domain, cross-build checks of the three forms, saturation
+ * beyond the envelope, parameters, partials.
  * Eigenfrequencies for N = 1, 2, 3: test_hyd_line_eig.cpp. */
 #include <math.h>
 #include <stdio.h>
@@ -177,6 +178,35 @@ static void test_builds(void **state) {
   }
 }
 
+/* Example 68 in the time domain (N = 3, closed, lossless): from rest with p = 100 + 10 v_1 + 5 v_2
+ * bar, v_1 = (1, 0, -1) and v_2 = (1, -2, 1) the mode shapes of (4.304), the pressures are
+ * 100 + 10 v_1 cos(omega_H t) + 5 v_2 cos(sqrt 3 omega_H t), omega_H = c/h = 210 rad/s (4.305) */
+static void test_modes(void **state) {
+  (void)state;
+#if N == 3
+  const double wh = 1400.0 / (20.0 / 3), v1[] = {1, 0, -1}, v2[] = {1, -2, 1};
+  double x0[5] = {0};
+  for (int i = 0; i < 3; i++) x0[2 * i] = (100 + 10 * v1[i] + 5 * v2[i]) * PB;
+  hk_mt_scenario sc = {.cls = &hk_hyd_line_imp_class, .p = LOSSLESS, .x0 = x0, .method = HK_RK4, .h = 1e-4};
+  hk_mt_setup(&sc);
+  const double u[2] = {0, 0};
+  double worst = 0;
+  for (int k = 1; k <= HK_N(1000); k++) {
+    set_u(&hk_mt_sys, u);
+    assert_int_equal(hk_sys_step(&hk_mt_sys), HK_OK);
+    double t = k * 1e-4;
+    for (int i = 0; i < 3; i++) {
+      double want = 100 + 10 * v1[i] * cos(wh * t) + 5 * v2[i] * cos(sqrt(3.0) * wh * t);
+      worst = fmax(worst, fabs(xs(&hk_mt_sys, 2 * i) / PB - want));
+    }
+  }
+  printf("hyd_line_imp Example 68 modes over %d periods of omega_H: largest |p_i - closed form| %.3g bar\n",
+         (int)(HK_N(1000) * 1e-4 * wh / (2 * PI)), worst);
+  /* rk4 (omega h = 0.036 at the top mode); float: 6e-8 of 100 bar a step; fixed: 1.5e-5 bar quanta */
+  assert_true(worst <= HK_TOL(2e-5, 5e-4, 5e-3)); /* seen: 5.3e-6, 9.7e-5, 1.1e-3 bar */
+#endif
+}
+
 /* 5000 L/min into a closed 20 m line: the derivative a_p q = 1.9e6 bar/s saturates Q15.16
  * (counted); the inlet pressure still rises, never wraps */
 static void big(double t, double *u, void *ctx) {
@@ -229,7 +259,7 @@ int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_mass),   cmocka_unit_test(test_energy),          cmocka_unit_test(test_conservation),
       cmocka_unit_test(test_builds), cmocka_unit_test(test_beyond_envelope), cmocka_unit_test(test_params),
-      cmocka_unit_test(test_partials),
+      cmocka_unit_test(test_partials), cmocka_unit_test(test_modes),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
