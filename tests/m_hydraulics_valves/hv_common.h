@@ -24,4 +24,18 @@ void hv_y(const hk_model_class *cls, const hv_inst *inst, const double *u, doubl
 void hv_sweep(const hk_model_class *cls, const hv_inst *inst, void (*input)(double t, double *u, void *ctx), int n,
               double dt, hk_mt_trace *tr);
 
+
+/** The cross-build check of a stateless model: 201 samples 10 ms apart from input(t). */
+void hv_check_builds(const hk_model_class *cls, const hv_inst *inst, void (*input)(double t, double *u, void *ctx),
+                     const char *id, const double *ref);
+
+/** Beyond the envelope: 10 samples from input(t) whose first output must clamp at the top of
+ *  the flow port (more than half of +32767 L/min, never wrapped) and, in the fixed build, count
+ *  saturations. */
+void hv_expect_clamped(const hk_model_class *cls, const hv_inst *inst, void (*input)(double t, double *u, void *ctx));
+
+/** Analytic partials of a stateless model against differences at npts input points pts[k][nu]
+ *  (port units: bar, the spool opening). */
+void hv_partials_at(const hk_model_class *cls, const hv_inst *inst, const double *pts, int npts);
+
 #endif

@@ -11,8 +11,6 @@
 
 #include "ref/bv_env.h"
 
-static hk_mt_trace tr;
-
 static const double A = 2e-4, AP = 5e-5, F0 = 3000, K = 3e5, B = 0.02, XM = 5e-4, AC = 1e-5, CD = 0.6, RHO = 900;
 static const double AR = A - AP, R = AP / (A - AP), P0 = F0 / (A - AP);
 static double qb(void) { return CD * B * XM * sqrt(2e7 / RHO); }
@@ -88,9 +86,7 @@ static void test_builds(void **state) {
   (void)state;
   hv_inst v;
   hv_init(&hk_balance_valve_class, &v, NULL);
-  hv_sweep(&hk_balance_valve_class, &v, env, 201, 0.01, &tr);
-  hk_mt_scenario sc = {.cls = &hk_balance_valve_class};
-  hk_mt_check_builds(&sc, &tr, "bv_env", ref_bv_env);
+  hv_check_builds(&hk_balance_valve_class, &v, env, "bv_env", ref_bv_env);
 }
 
 /* a 1 m wide spool of 2 mm (q_b = 1.07e4 L/min) open at 2000 bar: beyond Q15.16's 32767 L/min */
@@ -106,11 +102,7 @@ static void test_beyond_envelope(void **state) {
   hk_mt_nominal(&hk_balance_valve_class, p);
   p[4] = 1, p[5] = 2e-3;
   hv_init(&hk_balance_valve_class, &v, p);
-  hv_sweep(&hk_balance_valve_class, &v, big, 10, 0.1, &tr);
-  for (int k = 0; k < tr.n; k++) assert_true(tr.v[k][0] > 0.5 * 32767 * HK_HYD_Q_SCALE);
-#if HK_SCALAR == HK_SCALAR_FIXED
-  assert_true(tr.saturations > 0);
-#endif
+  hv_expect_clamped(&hk_balance_valve_class, &v, big);
 }
 
 static void test_params(void **state) {
@@ -126,12 +118,8 @@ static void test_partials(void **state) {
   (void)state;
   hv_inst v;
   hv_init(&hk_balance_valve_class, &v, NULL);
-  hk_real none[1] = {HK_R(0)};
   const double pts[][3] = {{203, 0, 0}, {205, 2, 10}, {150, 0, 0}, {20, 60, 0}, {215, 1, 0}, {100, 100.5, 0}};
-  for (int k = 0; k < 6; k++) {
-    hk_real u[3] = {hk_from_double(pts[k][0]), hk_from_double(pts[k][1]), hk_from_double(pts[k][2])};
-    hk_mt_check_partials(&hk_balance_valve_class, v.b, none, NULL, u, 1e-6);
-  }
+  hv_partials_at(&hk_balance_valve_class, &v, &pts[0][0], 6);
 }
 
 int main(void) {

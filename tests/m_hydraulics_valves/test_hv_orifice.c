@@ -11,8 +11,6 @@
 
 #include "ref/orif_env.h"
 
-static hk_mt_trace tr;
-
 /* the seed's oil (line 5425), A = 1e-5 m^2, 200 bar base: independent SI forms of the book */
 static const double A = 1e-5, CD = 0.6, RHO = 900, NU = 30e-6, RE = 1000, PB = 2e7;
 static double D(void) { return sqrt(4 * A / HV_PI); }                                     /* (4.11) */
@@ -122,9 +120,7 @@ static void test_builds(void **state) {
   (void)state;
   hv_inst o;
   hv_init(&hk_orifice_class, &o, NULL);
-  hv_sweep(&hk_orifice_class, &o, env, 201, 0.01, &tr);
-  hk_mt_scenario sc = {.cls = &hk_orifice_class};
-  hk_mt_check_builds(&sc, &tr, "orif_env", ref_orif_env);
+  hv_check_builds(&hk_orifice_class, &o, env, "orif_env", ref_orif_env);
 }
 
 /* A = 2e-3 m^2 (q_b = 1.07e4 L/min) at 1000 bar: 3.4e4 L/min, beyond Q15.16's 32767: clamped
@@ -141,11 +137,7 @@ static void test_beyond_envelope(void **state) {
   hk_mt_nominal(&hk_orifice_class, p);
   p[0] = 2e-3;
   hv_init(&hk_orifice_class, &o, p);
-  hv_sweep(&hk_orifice_class, &o, big, 10, 0.1, &tr);
-  for (int k = 0; k < tr.n; k++) assert_true(tr.v[k][0] > 0.5 * 32767 * HK_HYD_Q_SCALE);
-#if HK_SCALAR == HK_SCALAR_FIXED
-  assert_true(tr.saturations > 0);
-#endif
+  hv_expect_clamped(&hk_orifice_class, &o, big);
 }
 
 static void test_params(void **state) {
@@ -163,12 +155,9 @@ static void test_partials(void **state) {
   (void)state;
   hv_inst o;
   hv_init(&hk_orifice_class, &o, NULL);
-  hk_real none[1] = {HK_R(0)};
-  const double dps[] = {0.3, 0.8, 2.5, 50, -0.4, -3, -120}; /* bar: both branches, both signs */
-  for (int i = 0; i < 7; i++) {
-    hk_real u[2] = {hk_from_double(100 + 0.5 * dps[i]), hk_from_double(100 - 0.5 * dps[i])};
-    hk_mt_check_partials(&hk_orifice_class, o.b, none, NULL, u, 1e-6);
-  }
+  /* p_1, p_2 [bar]: drops in both branches, both signs */
+  const double pts[][2] = {{100.15, 99.85}, {100.4, 99.6}, {101.25, 98.75}, {125, 75}, {99.8, 100.2}, {98.5, 101.5}, {40, 160}};
+  hv_partials_at(&hk_orifice_class, &o, &pts[0][0], 7);
 }
 
 int main(void) {

@@ -13,8 +13,6 @@
 #include "ref/valve4_crit.h"
 #include "ref/valve4_open.h"
 
-static hk_mt_trace tr;
-
 /* nominal parameters: b = 20 mm, x_vmax = 0.5 mm, the seed's oil, p_s = p_b = 200 bar */
 static const double B = 0.02, XM = 5e-4, CD = 0.6, RHO = 900, NU = 30e-6, RE = 1000, PS = 2e7;
 static double qb(void) { return CD * B * XM * sqrt(PS / RHO); } /* (4.33) */
@@ -151,9 +149,7 @@ static void run_builds(double uc, const char *id, const double *ref) {
   params(p, uc);
   p[8] = 1e-12; /* a land leakage */
   hv_init(&hk_valve4_class, &v, p);
-  hv_sweep(&hk_valve4_class, &v, env, 201, 0.01, &tr);
-  hk_mt_scenario sc = {.cls = &hk_valve4_class};
-  hk_mt_check_builds(&sc, &tr, id, ref);
+  hv_check_builds(&hk_valve4_class, &v, env, id, ref);
 }
 
 static void test_builds(void **state) {
@@ -175,11 +171,7 @@ static void test_beyond_envelope(void **state) {
   params(p, 0);
   p[0] = 1, p[1] = 2e-3;
   hv_init(&hk_valve4_class, &v, p);
-  hv_sweep(&hk_valve4_class, &v, big, 10, 0.1, &tr);
-  for (int k = 0; k < tr.n; k++) assert_true(tr.v[k][0] > 0.5 * 32767 * HK_HYD_Q_SCALE);
-#if HK_SCALAR == HK_SCALAR_FIXED
-  assert_true(tr.saturations > 0);
-#endif
+  hv_expect_clamped(&hk_valve4_class, &v, big);
 }
 
 static void test_params(void **state) {
@@ -194,18 +186,13 @@ static void test_partials(void **state) {
   (void)state;
   hv_inst v;
   double p[9];
-  hk_real none[1] = {HK_R(0)};
   const double pts[][5] = {{0.4, 200, 1, 120, 60}, {-0.3, 210, 0, 50, 150}, {0.7, 200, 0, 199, 0.5},
                            {0.02, 200, 0, 100, 100}, {-0.01, 200, 0, 90, 110}};
   for (int c = 0; c < 2; c++) {
     params(p, c ? 0.05 : 0);
     p[8] = 1e-12;
     hv_init(&hk_valve4_class, &v, p);
-    for (int k = 0; k < 5; k++) {
-      hk_real u[5];
-      for (int i = 0; i < 5; i++) u[i] = hk_from_double(pts[k][i]);
-      hk_mt_check_partials(&hk_valve4_class, v.b, none, NULL, u, 1e-6);
-    }
+    hv_partials_at(&hk_valve4_class, &v, &pts[0][0], 5);
   }
 }
 
