@@ -1,7 +1,7 @@
 /* test_hv_valve4.c - H3 four-way bridge (seed §4.2.4-4.2.7, (4.15)-(4.43)) with a critical (H4)
  * and an open (H5) centre: the normalised PQ curves (4.32), the flow-gain band (4.39)
  * 0.577 K_q0 <= K_q <= 1.29 K_q0 for |p_L| < 2/3 p_s (sqrt(1/3), sqrt(5/3)), the laminar branch
- * of Example 57 (4.41), the open-centre characteristic (4.43) with K_q0 = 2 C_d b sqrt(p_s/rho)
+ * of Example 57 (4.41), C^1 of (4.13) in the area and the A^(3/2) closing, the open-centre characteristic (4.43) with K_q0 = 2 C_d b sqrt(p_s/rho)
  * and K_c0 = C_d b U/sqrt(rho p_s), its null leakage 2 C_d b U sqrt(p_s/rho) and odd symmetry;
  * port flow balance, cross-build, beyond the envelope, parameters, partials. */
 #include <math.h>
@@ -96,6 +96,44 @@ static void test_laminar_example57(void **state) {
       sym(&v, xs[i], pls[j], y);
       hk_assert_close(y[0], ql, HK_TOL(1e-9, 1e-5, 2e-3) * qb() + HK_TOL(1e-9, 1e-5, 0) * ql);
     }
+}
+
+/* H2 test 1 in the area: C^1 at A dp = F_tr as the opening passes it at a fixed drop (q_1 = q_a,
+ * p_s - p_1 = 100 bar), the slope there the turbulent C_d b sqrt(2 dp/rho) of (4.1); and H2
+ * test 3: closing is smooth, q -> 0 as A^(3/2) by (4.13) */
+static void test_c1_in_area(void **state) {
+  (void)state;
+  hv_inst v;
+  double p[9], y[4], yu[20];
+  params(p, 0);
+  hv_init(&hk_valve4_class, &v, p);
+  double ftr = 9 * RE * RE * RHO * NU * NU * HV_PI / (32 * CD * CD), dp = 100e5, xt = ftr / dp / (B * XM);
+  double st = CD * B * XM * sqrt(2 * dp / RHO); /* dq/dx_v* of (4.1) */
+  double xs[2] = {xt * (1 - 1e-3), xt * (1 + 1e-3)}, sl[2];
+  for (int i = 0; i < 2; i++) {
+    hk_real u[5] = {hk_from_double(xs[i]), HK_R(200), HK_R(0), HK_R(100), HK_R(100)}, fx[1], fu[1], yx[1], r[20];
+    hk_valve4_class.partials(v.b, NULL, NULL, u, fx, fu, yx, r);
+    for (int k = 0; k < 20; k++) yu[k] = hk_to_double(r[k]) * HK_HYD_Q_SCALE;
+    sl[i] = yu[0];
+  }
+  printf("C^1 in A: transition at x_v* = %.6g; slopes %.6g, %.6g m^3/s per opening ((4.1): %.6g)\n", xt, sl[0], sl[1], st);
+  hk_assert_close(sl[0], st, HK_TOL(2e-3, 2e-3, 2e-2) * st); /* 1e-3 away: the slope moves by ~1e-3 */
+  hk_assert_close(sl[1], st, HK_TOL(2e-3, 2e-3, 2e-2) * st);
+#if HK_SCALAR == HK_SCALAR_DOUBLE
+  double h = 1e-7, ua[5] = {xt, PS, 0, PS - dp, PS - dp}, um[5] = {xt - h, PS, 0, PS - dp, PS - dp},
+         up[5] = {xt + h, PS, 0, PS - dp, PS - dp}, ym[4], yp[4];
+  hv_y(&hk_valve4_class, &v, ua, y), hv_y(&hk_valve4_class, &v, um, ym), hv_y(&hk_valve4_class, &v, up, yp);
+  hk_assert_close((y[0] - ym[0]) / h, st, 1e-5 * st);
+  hk_assert_close((yp[0] - y[0]) / h, st, 1e-5 * st);
+#endif
+  /* q = (3 nu Re_tr/4)(sqrt(pi)/2) sqrt(A)(A dp/F_tr)(3 - A dp/F_tr) ~ A^(3/2) as A -> 0 */
+  const double small[] = {1e-4, 1e-3, 4e-3};
+  for (int i = 0; i < 3; i++) {
+    double a = B * XM * small[i], z = a * dp / ftr, q = 0.75 * NU * RE * 0.5 * sqrt(HV_PI) * sqrt(a) * z * (3 - z);
+    double u[5] = {small[i], PS, 0, PS - dp, PS - dp};
+    hv_y(&hk_valve4_class, &v, u, y);
+    hk_assert_close(y[0], q, HK_TOL(1e-9, 1e-5, 0) * q + HK_TOL(1e-12, 1e-7, 2e-3) * qb());
+  }
 }
 
 static void test_open_centre(void **state) {
@@ -199,6 +237,7 @@ static void test_partials(void **state) {
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_critical_pq),   cmocka_unit_test(test_flow_gain_band), cmocka_unit_test(test_laminar_example57),
+      cmocka_unit_test(test_c1_in_area),
       cmocka_unit_test(test_open_centre),   cmocka_unit_test(test_builds),         cmocka_unit_test(test_beyond_envelope),
       cmocka_unit_test(test_params),        cmocka_unit_test(test_partials),
   };
