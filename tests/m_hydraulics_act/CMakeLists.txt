@@ -1,11 +1,12 @@
-# hydraulic volumes and actuators: chamber (H8), hyd_motor (H9, H11 tests), cylinder (H10), seed §4.3-4.4
+# hydraulic volumes and actuators: chamber (H8), hyd_motor (H9, H11 tests), cylinder (H10), pump_drive (H12), seed §4.3-4.4, §4.7.2
 # (the hand-stepping and energy helpers are shared with tests/m_backlash)
 set(BL_MT ${CMAKE_CURRENT_SOURCE_DIR}/../m_backlash/bl_mt.c)
 hk_add_test(m_hydact_chamber SOURCES test_chamber.c ${BL_MT} BUILDS double float fixed)
 hk_add_test(m_hydact_motor SOURCES test_hyd_motor.c ${BL_MT} BUILDS double float fixed)
 hk_add_test(m_hydact_cylinder SOURCES test_cylinder.c ${BL_MT} BUILDS double float fixed)
+hk_add_test(m_hydact_pump SOURCES test_pump_drive.c ${BL_MT} BUILDS double float fixed)
 hk_add_eigen_test(m_hydact_eig SOURCES test_hydact_eig.cpp)
-foreach(t m_hydact_chamber m_hydact_motor m_hydact_cylinder m_hydact_eig)
+foreach(t m_hydact_chamber m_hydact_motor m_hydact_cylinder m_hydact_pump m_hydact_eig)
   if(TARGET ${t})
     target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../m_backlash)
   endif()

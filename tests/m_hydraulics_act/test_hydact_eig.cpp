@@ -4,7 +4,8 @@
 // valve-controlled motor under P control with the Figure 4.12 numbers (K_q/D_m = 40,
 // w_h = 400 rad/s, zeta_h = 0.1): the stability limit K_v = 2 zeta_h w_h (4.112) where the
 // closed loop has poles -2 zeta_h w_h and +-j w_h, and |L(j w_h)| = 0.5 at K_p = 1 (4.113);
-// the cylinder's w_h(x) (catalogue H10) and its mid-stroke symmetric form (4.118).
+// the cylinder's w_h(x) (catalogue H10) and its mid-stroke symmetric form (4.118); the pump-
+// controlled drive (H12): w_h, zeta_h (4.121)-(4.122) and the P-loop limit K_v = w_0 (4.125).
 #include <cmath>
 #include <cstdio>
 
@@ -13,6 +14,7 @@ extern "C" {
 #include "hk_test.h"
 #include "hydraulics/cylinder.h"
 #include "hydraulics/hyd_motor.h"
+#include "hydraulics/pump_drive.h"
 }
 
 typedef std::complex<double> cd;
@@ -193,10 +195,55 @@ static void test_cylinder_wh(void **) {
   hk_assert_close(ev[1].imag(), wh, 1e-9 * wh);
 }
 
+// H12 at e_p = 0 (pump decoupled), B_p = B_m = 0: w_h^2 = beta D_m^2/(V1 J_m), zeta_h =
+// (C_1/(2 D_m)) sqrt(beta J_m/V1) (4.121); under P control e_p = -K_p theta_m at w_p = 100 rad/s,
+// K_v = K_p D_pmax w_p/D_m, stable iff K_v <= w_0 = beta C_1/V1 (4.125): at the limit the poles are
+// -w_0 and +-j w_h
+static void test_pump_drive(void **) {
+  double p[11];
+  for (int i = 0; i < 11; i++) p[i] = hk_pump_drive_class.p[i].nominal;
+  p[7] = p[8] = 0;
+  hk_pump_drive inst;
+  hk_msg msg;
+  assert_int_equal(hk_pump_drive_class.init(&inst, p, &msg), HK_OK);
+  double x[5] = {0, 100, 0, 0, 0}, u[3] = {0, 0, 0};
+  int32_t d[2] = {0, 0};
+  std::vector<double> a = hk_model_jacobian(&hk_pump_drive_class, &inst, x, d, u);
+  double wh = std::sqrt(p[3] * p[1] * p[1] / (p[2] * p[6])), zeta = p[4] / (2 * p[1]) * std::sqrt(p[3] * p[6] / p[2]);
+  double w0 = p[3] * p[4] / p[2];
+  std::printf("H12 (4.121): w_h = %.9g rad/s, zeta_h = %.9g, w_0 = %.9g = 2 zeta_h w_h = %.9g\n", wh, zeta, w0,
+              2 * zeta * wh);
+  expect_pair(nonzero(a, 5), wh, zeta, 1e-9, "H12 (4.121)");
+  // closed loop: d(p1)/dt gains -K_p (d f_p1/d e_p) theta_m; the partials give d f/d e_p in SI
+  std::vector<double> fx(25), fu(15), yx(20), yu(12);
+  hk_pump_drive_class.partials(&inst, x, d, u, fx.data(), fu.data(), yx.data(), yu.data());
+  double bep = fu[1] * hk_model_xscale(&hk_pump_drive_class, &inst, 0); // SI: Pa/s per unit stroke
+  double kp_lim = w0 * p[1] / (p[0] * 100);
+  for (int k = 0; k < 3; k++) {
+    double kp = kp_lim * (k == 0 ? 1.0 : (k == 1 ? 0.99 : 1.01));
+    std::vector<double> c = a;
+    c[3] -= kp * bep; // row p1, column theta_m (SI, rad)
+    std::vector<cd> ev = nonzero(c, 5);
+    double mr = -1e300;
+    for (const cd &e : ev) mr = std::max(mr, e.real());
+    std::printf("H12 P loop K_v = %.6g (limit w_0 = %.6g): max Re %.6g\n", kp * p[0] * 100 / p[1], w0, mr);
+    if (k == 0) {
+      assert_int_equal((int)ev.size(), 3);
+      for (const cd &e : ev) std::printf("H12 P loop at the limit: pole %.9g%+.9gj\n", e.real(), e.imag());
+      hk_assert_close(ev[0].imag(), -wh, 1e-9 * wh);
+      hk_assert_close(ev[2].imag(), wh, 1e-9 * wh);
+      hk_assert_close(ev[1].real(), -w0, 1e-9 * wh);
+      hk_assert_close(mr, 0, 1e-9 * wh);
+    }
+    if (k == 1) assert_true(mr < 0);
+    if (k == 2) assert_true(mr > 0);
+  }
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_wh_fig412),    cmocka_unit_test(test_wh_unequal), cmocka_unit_test(test_wh_viscous),
-      cmocka_unit_test(test_p_loop_limit), cmocka_unit_test(test_loop_gain),   cmocka_unit_test(test_cylinder_wh),
+      cmocka_unit_test(test_p_loop_limit), cmocka_unit_test(test_loop_gain),   cmocka_unit_test(test_cylinder_wh), cmocka_unit_test(test_pump_drive),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

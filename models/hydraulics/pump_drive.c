@@ -1,0 +1,126 @@
+/* pump_drive.c - seed §4.4.5, §4.7.2, catalogue H12 (4.316)-(4.318). */
+#include "hydraulics/pump_drive.h"
+
+#include "model_util.h"
+
+static const hk_var xs[] = {
+    {"p1", "Pa", -2, 20, 0, 1, HK_X_OTHER}, /* base p_s (xscale) */
+    {"w_p", "rad/s", -3e4, 3e4, 0, 1, HK_X_OTHER},
+    {"w_m", "rad/s", -3e4, 3e4, 0, 1, HK_X_VEL},
+    {"theta_m", "rad", -0.5, 0.5, 0, HK_TURN, HK_X_POS},
+    {"V_add", "m3", 0, 3e4, 0, 1, HK_X_OTHER}, /* base V1 p_s/beta (xscale) */
+};
+static const hk_var us[] = {
+    {"T_em", "N m", -3e4, 3e4, 0, 1, HK_X_OTHER},
+    {"e_p", "1", -1, 1, 0, 1, HK_X_OTHER},
+    {"T_L", "N m", -3e4, 3e4, 0, 1, HK_X_OTHER},
+};
+static const hk_var ys[] = {
+    {"p1", "Pa", -20, 200, 0, HK_HACT_P_BASE, HK_X_OTHER},
+    {"w_p", "rad/s", -3e4, 3e4, 0, 1, HK_X_OTHER},
+    {"w_m", "rad/s", -3e4, 3e4, 0, 1, HK_X_OTHER},
+    {"theta_m", "rad", -0.5, 0.5, 0, HK_TURN, HK_X_OTHER},
+};
+static const hk_var ps[] = {
+    {"D_pmax", "m3/rad", 1e-9, 1e-2, 1e-5, 1, HK_X_OTHER},
+    {"D_m", "m3/rad", 1e-9, 1e-2, 1e-5, 1, HK_X_OTHER},
+    {"V1", "m3", 1e-8, 10, 1e-4, 1, HK_X_OTHER},
+    {"beta", "Pa", 1e6, 1e11, 1e9, 1, HK_X_OTHER},
+    {"C_1", "m3/(s Pa)", 0, 1e-6, 6.32455532e-12, 1, HK_X_OTHER},
+    {"J_p", "kg m2", 1e-7, 1e4, 0.05, 1, HK_X_OTHER},
+    {"J_m", "kg m2", 1e-7, 1e4, 0.01, 1, HK_X_OTHER},
+    {"B_p", "N m s/rad", 0, 1e5, 0.01, 1, HK_X_OTHER},
+    {"B_m", "N m s/rad", 0, 1e5, 0.002, 1, HK_X_OTHER},
+    {"p_s", "Pa", 1e5, 1e9, 1e7, 1, HK_X_OTHER},
+    {"p_floor", "Pa", -1e8, 1e9, 0, 1, HK_X_OTHER},
+};
+static const char *const dn[] = {"rev", "clamps"};
+
+static hk_status init(void *inst, const double *p, hk_msg *msg) {
+  hk_pump_drive *m = inst;
+  double Dp = p[0], Dm = p[1], V1 = p[2], be = p[3], C1 = p[4], Jp = p[5], Jm = p[6], ps_ = p[9];
+  if (!(p[10] < ps_)) {
+    hk_msgf(msg, "p_floor = %g Pa must be below p_s = %g Pa", p[10], ps_);
+    return HK_EINVAL;
+  }
+  m->V1 = V1, m->beta = be, m->p_s = ps_, m->Jp = Jp, m->Jm = Jm;
+  hk_status st = hk_coef_check(&m->dpx, be * Dp / (V1 * ps_), "beta D_pmax/(V1 p_s)", msg);
+  if (st == HK_OK) st = hk_coef_check(&m->dm, be * Dm / (V1 * ps_), "beta D_m/(V1 p_s)", msg);
+  if (st == HK_OK) st = hk_coef_check(&m->c1, be * C1 / V1, "beta C_1/V1", msg);
+  if (st == HK_OK) st = hk_coef_check(&m->tp, Dp * ps_ / Jp, "D_pmax p_s/J_p", msg);
+  if (st == HK_OK) st = hk_coef_check(&m->bp, p[7] / Jp, "B_p/J_p", msg);
+  if (st == HK_OK) st = hk_coef_check(&m->ijp, 1 / Jp, "1/J_p", msg);
+  if (st == HK_OK) st = hk_coef_check(&m->tm, Dm * ps_ / Jm, "D_m p_s/J_m", msg);
+  if (st == HK_OK) st = hk_coef_check(&m->bm, p[8] / Jm, "B_m/J_m", msg);
+  if (st == HK_OK) st = hk_coef_check(&m->ijm, 1 / Jm, "1/J_m", msg);
+  if (st == HK_OK) st = hk_coef_check(&m->yp, ps_ / HK_HACT_P_BASE, "p_s/P_B", msg);
+  if (st == HK_OK) st = hk_coef_check(&m->floor, p[10] / ps_, "p_floor/p_s", msg);
+  m->kth = HK_R(0.15915494309189535);
+  return st;
+}
+
+static void outputs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *y) {
+  hk_pump_drive_y(inst, x, d, u, y);
+}
+
+static void derivs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *dx) {
+  hk_pump_drive_dx(inst, x, d, u, dx);
+}
+
+static void partials(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *fx,
+                     hk_real *fu, hk_real *yx, hk_real *yu) {
+  const hk_pump_drive *m = inst;
+  (void)d;
+  for (int i = 0; i < 25; i++) fx[i] = HK_R(0);
+  for (int i = 0; i < 15; i++) fu[i] = HK_R(0);
+  for (int i = 0; i < 20; i++) yx[i] = HK_R(0);
+  for (int i = 0; i < 12; i++) yu[i] = HK_R(0);
+  fx[0] = hk_neg(m->c1), fx[1] = hk_mul(m->dpx, u[1]), fx[2] = hk_neg(m->dm);
+  fx[5] = hk_neg(hk_mul(m->tp, u[1])), fx[6] = hk_neg(m->bp);
+  fx[10] = m->tm, fx[12] = hk_neg(m->bm);
+  fx[17] = m->kth;
+  fu[1] = hk_mul(m->dpx, x[1]);
+  fu[3] = m->ijp, fu[4] = hk_neg(hk_mul(m->tp, x[0]));
+  fu[8] = hk_neg(m->ijm);
+  yx[0] = m->yp, yx[6] = HK_R(1), yx[12] = HK_R(1), yx[18] = HK_R(1);
+}
+
+static void update(const void *inst, hk_real *x, int32_t *d, const hk_real *u) {
+  const hk_pump_drive *m = inst;
+  (void)u;
+  hk_wrap_turns(&x[3], &d[0]);
+  hk_hact_clamp(&x[0], m->floor, HK_R(1), &x[4], &d[1]);
+}
+
+static double energy(const void *inst, const hk_real *x, const int32_t *d) {
+  const hk_pump_drive *m = inst;
+  (void)d;
+  double p1 = hk_to_double(x[0]) * m->p_s, wp = hk_to_double(x[1]), wm = hk_to_double(x[2]);
+  return 0.5 * m->V1 * p1 * p1 / m->beta + 0.5 * m->Jp * wp * wp + 0.5 * m->Jm * wm * wm;
+}
+
+static double xscale(const void *inst, int i) {
+  const hk_pump_drive *m = inst;
+  if (i == 0) return m->p_s;
+  if (i == 3) return HK_TURN;
+  if (i == 4) return m->V1 * m->p_s / m->beta;
+  return 1;
+}
+
+const hk_model_class hk_pump_drive_class = {
+    .name = "pump_drive",
+    .section = "§4.4.5, §4.7.2 (H12)",
+    .header = "hydraulics/pump_drive.h",
+    .cname = "pump_drive",
+    .nx = 5, .nu = 3, .ny = 4, .np = 11, .nd = 2,
+    .x = xs, .u = us, .y = ys, .p = ps,
+    .d_names = dn,
+    .size = sizeof(hk_pump_drive),
+    .init = init,
+    .outputs = outputs,
+    .derivs = derivs,
+    .partials = partials,
+    .update = update,
+    .energy = energy,
+    .xscale = xscale,
+};
