@@ -2,12 +2,13 @@
  * closed form of x'' + 2 zeta w_n x' + w_n^2 x = w_n^2 u (|G| = 1/(2 zeta) and -90 deg at w_n),
  * the slew limit (slope v_max), the stops (held at x_lim, released into the closed-form free
  * response), cross-build, beyond the
- * envelope, parameters, partials. */
+ * envelope, parameters, partials; the stage driving valve4 in a system. */
 #include <math.h>
 #include <stdio.h>
 
 #include "hv_common.h"
 #include "hydraulics/servo_valve.h"
+#include "hydraulics/valve4.h"
 
 #include "ref/servo_env.h"
 
@@ -115,6 +116,38 @@ static void test_stops(void **state) {
   }
 }
 
+/* the stage drives valve4 (the spool ports share unit "1" and scale 1): after a command step the
+ * load flow into a symmetric load follows (4.32) of the closed-form spool position */
+static hk_system sys2;
+
+static void test_drives_valve4(void **state) {
+  (void)state;
+  hk_system *s = &sys2;
+  const double ps_sv[] = {WN, ZETA, 1e6, 1};
+  hk_sys_clear(s);
+  assert_int_equal(hk_sys_add(s, &hk_servo_valve_class, "sv", NULL, 0, ps_sv), HK_OK);
+  assert_int_equal(hk_sys_add(s, &hk_valve4_class, "v4", NULL, 0, NULL), HK_OK);
+  assert_int_equal(hk_sys_input(s, "u", "sv.u"), HK_OK);
+  assert_int_equal(hk_sys_connect(s, "sv.x_v", "v4.x_v"), HK_OK);
+  assert_int_equal(hk_sys_constant(s, "v4.p_s", 200e5), HK_OK);
+  assert_int_equal(hk_sys_constant(s, "v4.p_r", 0), HK_OK);
+  assert_int_equal(hk_sys_constant(s, "v4.p_1", 130e5), HK_OK); /* p_L = 60 bar = 0.3 p_s */
+  assert_int_equal(hk_sys_constant(s, "v4.p_2", 70e5), HK_OK);
+  assert_int_equal(hk_sys_output(s, "q_1", "v4.q_1"), HK_OK);
+  assert_int_equal(hk_sys_finalize(s, HK_RK4, 1e-5, 0, NULL, HK_GUARD_STOP), HK_OK);
+  double wd = WN * sqrt(1 - ZETA * ZETA), qb = 0.6 * 0.02 * 5e-4 * sqrt(2e7 / 900.0);
+  for (int k = 0; k <= 1500; k++) {
+    hk_sys_set_input(s, 0, HK_R(0.6));
+    assert_int_equal(hk_sys_step1(s), HK_OK);
+    double t = hk_sys_time(s);
+    double x = 0.6 * (1 - exp(-ZETA * WN * t) * (cos(wd * t) + ZETA / sqrt(1 - ZETA * ZETA) * sin(wd * t)));
+    /* past the laminar band (x >= 0.03): (4.32) with p_L* = 0.3 */
+    if (x > 0.03 && k % 50 == 0)
+      hk_assert_close(hk_to_double(hk_sys_get_output(s, 0)) * HK_HYD_Q_SCALE, qb * x * sqrt(0.7), HK_TOL(1e-8, 2e-5, 2e-3) * qb);
+    if (k < 1500) assert_int_equal(hk_sys_step2(s), HK_OK);
+  }
+}
+
 /* cross-build: a multi-sine over the stroke, the slew limit touched at its peaks */
 static void env(double t, double *u, void *ctx) {
   (void)ctx;
@@ -173,7 +206,8 @@ static void test_partials(void **state) {
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_step),   cmocka_unit_test(test_frequency_response), cmocka_unit_test(test_slew_limit),
-      cmocka_unit_test(test_stops),  cmocka_unit_test(test_builds),             cmocka_unit_test(test_beyond_envelope),
+      cmocka_unit_test(test_stops),  cmocka_unit_test(test_drives_valve4),
+      cmocka_unit_test(test_builds),             cmocka_unit_test(test_beyond_envelope),
       cmocka_unit_test(test_params), cmocka_unit_test(test_partials),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
