@@ -107,22 +107,13 @@ static void partials(const void *inst, const hk_real *x, const int32_t *d, const
 
 static void update(const void *inst, hk_real *x, int32_t *d, const hk_real *u) {
   const hk_flow_control *m = inst;
-  hk_real av = hk_max(u[0], HK_R(0)), one = HK_R(1), z = HK_R(0);
+  int32_t side = hk_hyd_stop_hit(&x[0], &x[1], HK_R(0), HK_R(1));
   d[0] = 0;
-  if (hk_ge(x[0], one)) {
-    x[0] = one;
-    if (hk_gt(x[1], z)) x[1] = z;
-  } else if (hk_le(x[0], z)) {
-    x[0] = z;
-    if (hk_lt(x[1], z)) x[1] = z;
-  } else {
-    return;
-  }
+  if (side == 0) return;
   /* at a stop: held while the spring and pressure force push outward */
-  hk_real r = hk_flow_control_split(hk_mul(m->g, x[0]), av), dp = hk_div(hk_sub(u[1], u[2]), m->pb);
-  hk_real f = hk_sub(hk_msub(m->f0, m->kk, x[0]), hk_mul(r, dp));
-  if (hk_ge(x[0], one) && hk_ge(f, z) && !hk_lt(x[1], z)) d[0] = 1;
-  if (hk_le(x[0], z) && hk_le(f, z) && !hk_gt(x[1], z)) d[0] = -1;
+  hk_real r = hk_flow_control_split(hk_mul(m->g, x[0]), hk_max(u[0], HK_R(0)));
+  hk_real f = hk_sub(hk_msub(m->f0, m->kk, x[0]), hk_mul(r, hk_div(hk_sub(u[1], u[2]), m->pb)));
+  d[0] = hk_hyd_stop_hold(side, x[1], f);
 }
 
 static double xscale(const void *inst, int i) { return i == 1 ? ((const hk_flow_control *)inst)->wbd : 1.0; }

@@ -106,4 +106,32 @@ static inline hk_real hk_hyd_turb_q(hk_real a, hk_real d) {
   return hk_lt(d, HK_R(0)) ? hk_neg(q) : q;
 }
 
+/* ---- spool stops (servo_valve, flow_control) ------------------------------------------- */
+
+/** Called from update: a spool at or beyond a stop of [lo, hi] is put on it and loses its
+ *  outward velocity v (a hard, fully inelastic stop). Returns +1 at the upper stop, -1 at the
+ *  lower, 0 between them. */
+static inline int32_t hk_hyd_stop_hit(hk_real *x, hk_real *v, hk_real lo, hk_real hi) {
+  if (hk_ge(*x, hi)) {
+    *x = hi;
+    if (hk_gt(*v, HK_R(0))) *v = HK_R(0);
+    return 1;
+  }
+  if (hk_le(*x, lo)) {
+    *x = lo;
+    if (hk_lt(*v, HK_R(0))) *v = HK_R(0);
+    return -1;
+  }
+  return 0;
+}
+
+/** The stop mode for d[]: +-1 (held: the model's derivatives are zero) while the spool rests
+ *  on stop `side` (v == 0) and its net force `push` points outward; else 0. */
+static inline int32_t hk_hyd_stop_hold(int32_t side, hk_real v, hk_real push) {
+  if (!hk_eq(v, HK_R(0))) return 0;
+  if (side > 0 && !hk_lt(push, HK_R(0))) return 1;
+  if (side < 0 && !hk_gt(push, HK_R(0))) return -1;
+  return 0;
+}
+
 #endif

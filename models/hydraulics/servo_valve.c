@@ -66,17 +66,8 @@ static void partials(const void *inst, const hk_real *x, const int32_t *d, const
 static void update(const void *inst, hk_real *x, int32_t *d, const hk_real *u) {
   const hk_servo_valve *m = inst;
   x[1] = hk_clamp(x[1], hk_neg(m->r), m->r);
-  d[0] = 0;
-  /* at a stop: the outward velocity is lost (inelastic); held while pushed outward */
-  if (hk_ge(x[0], m->xlim)) {
-    x[0] = m->xlim;
-    if (hk_gt(x[1], HK_R(0))) x[1] = HK_R(0);
-    if (!hk_lt(hk_msub(hk_sub(u[0], x[0]), m->z2, x[1]), HK_R(0))) d[0] = 1;
-  } else if (hk_le(x[0], hk_neg(m->xlim))) {
-    x[0] = hk_neg(m->xlim);
-    if (hk_lt(x[1], HK_R(0))) x[1] = HK_R(0);
-    if (!hk_gt(hk_msub(hk_sub(u[0], x[0]), m->z2, x[1]), HK_R(0))) d[0] = -1;
-  }
+  int32_t side = hk_hyd_stop_hit(&x[0], &x[1], hk_neg(m->xlim), m->xlim);
+  d[0] = side ? hk_hyd_stop_hold(side, x[1], hk_msub(hk_sub(u[0], x[0]), m->z2, x[1])) : 0;
 }
 
 static double xscale(const void *inst, int i) { return i == 1 ? ((const hk_servo_valve *)inst)->wnd : 1.0; }

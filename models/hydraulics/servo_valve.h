@@ -16,7 +16,7 @@
  * clamps w to [-r, r] (no wind-up of the rate limit); a spool reaching a stop is put on it and
  * loses its outward velocity (a hard, fully inelastic stop), and while it is pushed outward
  * (u - x - 2 zeta w >= 0 at the upper stop) d[0] = +-1 holds it there (x' = w' = 0); it is
- * released at the first step whose push points inward.
+ * released at the first step whose push points inward (hyd_util.h hk_hyd_stop_hit, _hold).
  * Linear poles (no limit active): -zeta w_n +- j w_n sqrt(1 - zeta^2). Ranges: |u| <= 2, so
  * |w| <= 2/zeta and every derivative below w_n (2 + 4) in per-unit: Q15.16 holds w_n <= 5000
  * rad/s (init refuses larger, naming w_n). Recommended: RK4 or rosenbrock2 with w_n h <= 0.5.
