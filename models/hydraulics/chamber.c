@@ -4,29 +4,26 @@
 #include "model_util.h"
 
 static const hk_var xs[] = {
-    {"p", "Pa", -2, 20, 0.5, 1, HK_X_OTHER}, /* base p_s (xscale) */
-    {"V_add", "m3", 0, 3e4, 0, 1, HK_X_OTHER}, /* base V p_s/beta (xscale) */
+    HK_HACT_X_P("p", 0.5), /* base p_s (xscale) */
+    HK_HACT_X_VADD, /* base V p_s/beta (xscale) */
 };
 static const hk_var us[] = {
-    {"q_in", "m3/s", -10, 10, 0, HK_HACT_Q_BASE, HK_X_OTHER},
-    {"q_out", "m3/s", -10, 10, 0, HK_HACT_Q_BASE, HK_X_OTHER},
+    HK_HACT_U_Q("q_in"),
+    HK_HACT_U_Q("q_out"),
 };
-static const hk_var ys[] = {{"p", "Pa", -20, 200, 0.5, HK_HACT_P_BASE, HK_X_OTHER}};
+static const hk_var ys[] = {HK_HACT_Y_P("p", 0.5)};
 static const hk_var ps[] = {
     {"V", "m3", 1e-9, 10, 1e-5, 1, HK_X_OTHER},
-    {"beta", "Pa", 1e6, 1e11, 7e8, 1, HK_X_OTHER},
-    {"p_s", "Pa", 1e5, 1e9, 1e7, 1, HK_X_OTHER},
-    {"p_floor", "Pa", -1e8, 1e9, 0, 1, HK_X_OTHER},
+    {"beta", "Pa", 1e6, 1e11, 7e8, 1, HK_X_OTHER}, /* the book's 7e8 (line 5660) */
+    HK_HACT_P_PS,
+    HK_HACT_P_FLOOR,
     {"rho", "kg/m3", 100, 3e4, 870, 1, HK_X_OTHER},
 };
 static const char *const dn[] = {"clamps"};
 
 static hk_status init(void *inst, const double *p, hk_msg *msg) {
   hk_chamber *c = inst;
-  if (!(p[3] < p[2])) {
-    hk_msgf(msg, "p_floor = %g Pa must be below p_s = %g Pa", p[3], p[2]);
-    return HK_EINVAL;
-  }
+  if (hk_hact_check_floor(p[3], p[2], msg) != HK_OK) return HK_EINVAL;
   c->V = p[0], c->beta = p[1], c->p_s = p[2], c->rho = p[4];
   hk_status st = hk_coef_check(&c->kq, p[1] * HK_HACT_Q_BASE / (p[0] * p[2]), "beta q_B/(V p_s)", msg);
   if (st == HK_OK) st = hk_coef_check(&c->yp, p[2] / HK_HACT_P_BASE, "p_s/P_B", msg);

@@ -4,35 +4,33 @@
 #include "model_util.h"
 
 static const hk_var xs[] = {
-    {"p1", "Pa", -2, 20, 0.3, 1, HK_X_OTHER}, /* base p_s (xscale) */
-    {"p2", "Pa", -2, 20, 0.3, 1, HK_X_OTHER},
+    HK_HACT_X_P("p1", 0.3), /* base p_s (xscale) */
+    HK_HACT_X_P("p2", 0.3),
     {"x", "m", -0.6, 0.6, 0, 1, HK_X_POS}, /* base L (xscale) */
     {"v", "m/s", -100, 100, 0, 1, HK_X_VEL},
-    {"V_add", "m3", 0, 3e4, 0, 1, HK_X_OTHER}, /* base V10 p_s/beta (xscale) */
+    HK_HACT_X_VADD, /* base V10 p_s/beta (xscale) */
 };
 static const hk_var us[] = {
-    {"q1", "m3/s", -10, 10, 0, HK_HACT_Q_BASE, HK_X_OTHER},
-    {"q2", "m3/s", -10, 10, 0, HK_HACT_Q_BASE, HK_X_OTHER},
+    HK_HACT_U_Q("q1"),
+    HK_HACT_U_Q("q2"),
     {"F_L", "N", -3e4, 3e4, 0, 1, HK_X_OTHER},
 };
 static const hk_var ys[] = {
-    {"p1", "Pa", -20, 200, 0.3, HK_HACT_P_BASE, HK_X_OTHER},
-    {"p2", "Pa", -20, 200, 0.3, HK_HACT_P_BASE, HK_X_OTHER},
+    HK_HACT_Y_P("p1", 0.3),
+    HK_HACT_Y_P("p2", 0.3),
     {"x", "m", -100, 100, 0, 1, HK_X_OTHER},
     {"v", "m/s", -100, 100, 0, 1, HK_X_OTHER},
     {"F", "N", -3e4, 3e4, 0, 1, HK_X_OTHER},
 };
 /* the two classes differ only in what A_r means for the areas */
-#define CYL_PARAMS                                                                                   \
-  {"A_p", "m2", 1e-6, 1, 2e-3, 1, HK_X_OTHER}, {"A_r", "m2", 0, 1, 1e-3, 1, HK_X_OTHER},             \
-      {"L", "m", 1e-3, 20, 0.2, 1, HK_X_OTHER}, {"V10", "m3", 1e-8, 10, 3e-4, 1, HK_X_OTHER},        \
-      {"V20", "m3", 1e-8, 10, 2e-4, 1, HK_X_OTHER}, {"beta", "Pa", 1e6, 1e11, 1e9, 1, HK_X_OTHER},   \
+#define CYL_PARAMS                                                                                     \
+  {"A_p", "m2", 1e-6, 1, 2e-3, 1, HK_X_OTHER}, {"A_r", "m2", 0, 1, 1e-3, 1, HK_X_OTHER},               \
+      {"L", "m", 1e-3, 20, 0.2, 1, HK_X_OTHER}, {"V10", "m3", 1e-8, 10, 3e-4, 1, HK_X_OTHER},          \
+      {"V20", "m3", 1e-8, 10, 2e-4, 1, HK_X_OTHER}, HK_HACT_P_BETA,                                    \
       {"C_im", "m3/(s Pa)", 0, 1e-6, 0, 1, HK_X_OTHER}, {"C_em", "m3/(s Pa)", 0, 1e-6, 0, 1, HK_X_OTHER}, \
-      {"m", "kg", 1e-3, 1e6, 10, 1, HK_X_OTHER}, {"B", "N s/m", 0, 1e7, 200, 1, HK_X_OTHER},         \
-      {"k_s", "N/m", 1, 1e12, 1e7, 1, HK_X_OTHER}, {"c_s", "N s/m2", 0, 1e12, 5e6, 1, HK_X_OTHER},   \
-      {"p_s", "Pa", 1e5, 1e9, 1e7, 1, HK_X_OTHER}, {                                                \
-    "p_floor", "Pa", -1e8, 1e9, 0, 1, HK_X_OTHER                                                     \
-  }
+      {"m", "kg", 1e-3, 1e6, 10, 1, HK_X_OTHER}, {"B", "N s/m", 0, 1e7, 200, 1, HK_X_OTHER},           \
+      {"k_s", "N/m", 1, 1e12, 1e7, 1, HK_X_OTHER}, {"c_s", "N s/m2", 0, 1e12, 5e6, 1, HK_X_OTHER},     \
+      HK_HACT_P_PS, HK_HACT_P_FLOOR
 static const hk_var ps[] = {CYL_PARAMS};
 static const hk_var ps_sym[] = {CYL_PARAMS};
 static const char *const dn[] = {"clamps"};
@@ -50,10 +48,7 @@ static hk_status init_areas(hk_cylinder *c, const double *p, double A1, double A
             V10, V20, A1 * L / 2, A2 * L / 2);
     return HK_EINVAL;
   }
-  if (!(p[13] < ps_)) {
-    hk_msgf(msg, "p_floor = %g Pa must be below p_s = %g Pa", p[13], ps_);
-    return HK_EINVAL;
-  }
+  if (hk_hact_check_floor(p[13], ps_, msg) != HK_OK) return HK_EINVAL;
   c->V10 = V10, c->V20 = V20, c->A1 = A1, c->A2 = A2, c->L = L, c->beta = be, c->p_s = ps_, c->m = m, c->k_s = ks;
   double kl = ks * L / m, cl = cs * L / m, ka = hk_dpow2_sqrt(kl), ca = cl > 0 ? hk_dpow2_sqrt(cl) : 1;
   hk_status st = hk_coef_check(&c->a1, be * HK_HACT_Q_BASE / (V10 * ps_), "beta q_B/(V10 p_s)", msg);

@@ -18,12 +18,33 @@
 #ifndef HK_HYD_ACT_UTIL_H
 #define HK_HYD_ACT_UTIL_H
 
+#include "hk_model.h"
 #include "hk_real.h"
 
 /** SI value of 1.0 per-unit of a pressure port [Pa]. */
 #define HK_HACT_P_BASE 1e7
 /** SI value of 1.0 per-unit of a flow port [m^3/s]. */
 #define HK_HACT_Q_BASE 1e-4
+
+/** Metadata: a pressure state (per-unit p_s through xscale) with its nominal value. */
+#define HK_HACT_X_P(name, nom) {name, "Pa", -2, 20, nom, 1, HK_X_OTHER}
+/** Metadata: the clamp-added fluid state (base from xscale). */
+#define HK_HACT_X_VADD {"V_add", "m3", 0, 3e4, 0, 1, HK_X_OTHER}
+/** Metadata: a flow input port. */
+#define HK_HACT_U_Q(name) {name, "m3/s", -10, 10, 0, HK_HACT_Q_BASE, HK_X_OTHER}
+/** Metadata: a pressure output port. */
+#define HK_HACT_Y_P(name, nom) {name, "Pa", -20, 200, nom, HK_HACT_P_BASE, HK_X_OTHER}
+/** Metadata: the parameters every model here shares (bulk modulus, supply pressure, floor). */
+#define HK_HACT_P_BETA {"beta", "Pa", 1e6, 1e11, 1e9, 1, HK_X_OTHER}
+#define HK_HACT_P_PS {"p_s", "Pa", 1e5, 1e9, 1e7, 1, HK_X_OTHER}
+#define HK_HACT_P_FLOOR {"p_floor", "Pa", -1e8, 1e9, 0, 1, HK_X_OTHER}
+
+/** Refuse a floor at or above the supply pressure (init). */
+static inline hk_status hk_hact_check_floor(double p_floor, double p_s, hk_msg *msg) {
+  if (p_floor < p_s) return HK_OK;
+  hk_msgf(msg, "p_floor = %g Pa must be below p_s = %g Pa", p_floor, p_s);
+  return HK_EINVAL;
+}
 
 /** Clamp one per-unit pressure at the floor (update only): the added volume w*(floor - p), w the
  *  chamber's volume in units of the V_add base, goes into *vadd, and the clamp is counted. */

@@ -4,20 +4,20 @@
 #include "model_util.h"
 
 static const hk_var xs[] = {
-    {"p1", "Pa", -2, 20, 0.5, 1, HK_X_OTHER}, /* base p_s (xscale) */
-    {"p2", "Pa", -2, 20, 0.5, 1, HK_X_OTHER},
+    HK_HACT_X_P("p1", 0.5), /* base p_s (xscale) */
+    HK_HACT_X_P("p2", 0.5),
     {"w", "rad/s", -3e4, 3e4, 0, 1, HK_X_VEL},
     {"theta", "rad", -0.5, 0.5, 0, HK_TURN, HK_X_POS},
-    {"V_add", "m3", 0, 3e4, 0, 1, HK_X_OTHER}, /* base V1 p_s/beta (xscale) */
+    HK_HACT_X_VADD, /* base V1 p_s/beta (xscale) */
 };
 static const hk_var us[] = {
-    {"q1", "m3/s", -10, 10, 0, HK_HACT_Q_BASE, HK_X_OTHER},
-    {"q2", "m3/s", -10, 10, 0, HK_HACT_Q_BASE, HK_X_OTHER},
+    HK_HACT_U_Q("q1"),
+    HK_HACT_U_Q("q2"),
     {"T_L", "N m", -3e4, 3e4, 0, 1, HK_X_OTHER},
 };
 static const hk_var ys[] = {
-    {"p1", "Pa", -20, 200, 0.5, HK_HACT_P_BASE, HK_X_OTHER},
-    {"p2", "Pa", -20, 200, 0.5, HK_HACT_P_BASE, HK_X_OTHER},
+    HK_HACT_Y_P("p1", 0.5),
+    HK_HACT_Y_P("p2", 0.5),
     {"w", "rad/s", -3e4, 3e4, 0, 1, HK_X_OTHER},
     {"theta", "rad", -0.5, 0.5, 0, HK_TURN, HK_X_OTHER},
     {"T", "N m", -3e4, 3e4, 0, 1, HK_X_OTHER},
@@ -26,23 +26,20 @@ static const hk_var ps[] = {
     {"D_m", "m3/rad", 1e-9, 1e-2, 1e-5, 1, HK_X_OTHER},
     {"V1", "m3", 1e-8, 10, 1e-4, 1, HK_X_OTHER},
     {"V2", "m3", 1e-8, 10, 1e-4, 1, HK_X_OTHER},
-    {"beta", "Pa", 1e6, 1e11, 1e9, 1, HK_X_OTHER},
+    HK_HACT_P_BETA,
     {"C_im", "m3/(s Pa)", 0, 1e-6, 4e-12, 1, HK_X_OTHER},
     {"C_em", "m3/(s Pa)", 0, 1e-6, 0, 1, HK_X_OTHER},
     {"J", "kg m2", 1e-7, 1e4, 0.0125, 1, HK_X_OTHER},
     {"B", "N m s/rad", 0, 1e5, 0, 1, HK_X_OTHER},
-    {"p_s", "Pa", 1e5, 1e9, 1e7, 1, HK_X_OTHER},
-    {"p_floor", "Pa", -1e8, 1e9, 0, 1, HK_X_OTHER},
+    HK_HACT_P_PS,
+    HK_HACT_P_FLOOR,
 };
 static const char *const dn[] = {"rev", "clamps"};
 
 static hk_status init(void *inst, const double *p, hk_msg *msg) {
   hk_hyd_motor *m = inst;
   double Dm = p[0], V1 = p[1], V2 = p[2], be = p[3], Ci = p[4], Ce = p[5], J = p[6], B = p[7], ps_ = p[8];
-  if (!(p[9] < ps_)) {
-    hk_msgf(msg, "p_floor = %g Pa must be below p_s = %g Pa", p[9], ps_);
-    return HK_EINVAL;
-  }
+  if (hk_hact_check_floor(p[9], ps_, msg) != HK_OK) return HK_EINVAL;
   m->V1 = V1, m->V2 = V2, m->beta = be, m->p_s = ps_, m->J = J;
   hk_status st = hk_coef_check(&m->a1, be * HK_HACT_Q_BASE / (V1 * ps_), "beta q_B/(V1 p_s)", msg);
   if (st == HK_OK) st = hk_coef_check(&m->a2, be * HK_HACT_Q_BASE / (V2 * ps_), "beta q_B/(V2 p_s)", msg);

@@ -16,6 +16,9 @@
  *   E' = p1 q1 - p2 q2 - w T_L - B w^2 - C_im (p1-p2)^2 - C_em (p1^2 + p2^2)   (catalogue H9).
  * Hydraulic resonance w_h^2 = beta D_m^2/J (1/V1 + 1/V2); with V1 = V2 = V_t/2 it is (4.101)
  * 4 beta D_m^2/(V_t J) and the load-pressure damping is C_tm = C_im + C_em/2 (H11, (4.89)).
+ * H11 (valve-controlled motor, §4.4) is not a separate model: it is this model with a valve
+ * (H3/H4) on its ports; its reduced linear model, w_h, zeta_h and the P-loop limit are checked
+ * on this model in tests/m_hydraulics_act/test_hydact_eig.cpp.
  * The model is linear (the floor clamp aside) and its partials are exact: stiff in plants (the
  * pressure poles are beta G/V), run them with HK_ROSENBROCK2; alone, RK4 with h w_h < 2.
  * Per-unit coefficients (refused by name when the build cannot hold them): beta q_B/(V_i p_s),

@@ -4,11 +4,11 @@
 #include "model_util.h"
 
 static const hk_var xs[] = {
-    {"p1", "Pa", -2, 20, 0, 1, HK_X_OTHER}, /* base p_s (xscale) */
+    HK_HACT_X_P("p1", 0), /* base p_s (xscale) */
     {"w_p", "rad/s", -3e4, 3e4, 0, 1, HK_X_OTHER},
     {"w_m", "rad/s", -3e4, 3e4, 0, 1, HK_X_VEL},
     {"theta_m", "rad", -0.5, 0.5, 0, HK_TURN, HK_X_POS},
-    {"V_add", "m3", 0, 3e4, 0, 1, HK_X_OTHER}, /* base V1 p_s/beta (xscale) */
+    HK_HACT_X_VADD, /* base V1 p_s/beta (xscale) */
 };
 static const hk_var us[] = {
     {"T_em", "N m", -3e4, 3e4, 0, 1, HK_X_OTHER},
@@ -16,7 +16,7 @@ static const hk_var us[] = {
     {"T_L", "N m", -3e4, 3e4, 0, 1, HK_X_OTHER},
 };
 static const hk_var ys[] = {
-    {"p1", "Pa", -20, 200, 0, HK_HACT_P_BASE, HK_X_OTHER},
+    HK_HACT_Y_P("p1", 0),
     {"w_p", "rad/s", -3e4, 3e4, 0, 1, HK_X_OTHER},
     {"w_m", "rad/s", -3e4, 3e4, 0, 1, HK_X_OTHER},
     {"theta_m", "rad", -0.5, 0.5, 0, HK_TURN, HK_X_OTHER},
@@ -25,24 +25,21 @@ static const hk_var ps[] = {
     {"D_pmax", "m3/rad", 1e-9, 1e-2, 1e-5, 1, HK_X_OTHER},
     {"D_m", "m3/rad", 1e-9, 1e-2, 1e-5, 1, HK_X_OTHER},
     {"V1", "m3", 1e-8, 10, 1e-4, 1, HK_X_OTHER},
-    {"beta", "Pa", 1e6, 1e11, 1e9, 1, HK_X_OTHER},
+    HK_HACT_P_BETA,
     {"C_1", "m3/(s Pa)", 0, 1e-6, 6.32455532e-12, 1, HK_X_OTHER},
     {"J_p", "kg m2", 1e-7, 1e4, 0.05, 1, HK_X_OTHER},
     {"J_m", "kg m2", 1e-7, 1e4, 0.01, 1, HK_X_OTHER},
     {"B_p", "N m s/rad", 0, 1e5, 0.01, 1, HK_X_OTHER},
     {"B_m", "N m s/rad", 0, 1e5, 0.002, 1, HK_X_OTHER},
-    {"p_s", "Pa", 1e5, 1e9, 1e7, 1, HK_X_OTHER},
-    {"p_floor", "Pa", -1e8, 1e9, 0, 1, HK_X_OTHER},
+    HK_HACT_P_PS,
+    HK_HACT_P_FLOOR,
 };
 static const char *const dn[] = {"rev", "clamps"};
 
 static hk_status init(void *inst, const double *p, hk_msg *msg) {
   hk_pump_drive *m = inst;
   double Dp = p[0], Dm = p[1], V1 = p[2], be = p[3], C1 = p[4], Jp = p[5], Jm = p[6], ps_ = p[9];
-  if (!(p[10] < ps_)) {
-    hk_msgf(msg, "p_floor = %g Pa must be below p_s = %g Pa", p[10], ps_);
-    return HK_EINVAL;
-  }
+  if (hk_hact_check_floor(p[10], ps_, msg) != HK_OK) return HK_EINVAL;
   m->V1 = V1, m->beta = be, m->p_s = ps_, m->Jp = Jp, m->Jm = Jm;
   hk_status st = hk_coef_check(&m->dpx, be * Dp / (V1 * ps_), "beta D_pmax/(V1 p_s)", msg);
   if (st == HK_OK) st = hk_coef_check(&m->dm, be * Dm / (V1 * ps_), "beta D_m/(V1 p_s)", msg);
