@@ -11,7 +11,7 @@ static const hk_var us[] = {
     HK_HACT_U_Q("q_in"),
     HK_HACT_U_Q("q_out"),
 };
-static const hk_var ys[] = {HK_HACT_Y_P("p", 0.5)};
+static const hk_var ys[] = {HK_HACT_Y_P("p", 50)};
 static const hk_var ps[] = {
     {"V", "m3", 1e-9, 10, 1e-5, 1, HK_X_OTHER},
     {"beta", "Pa", 1e6, 1e11, 7e8, 1, HK_X_OTHER}, /* the book's 7e8 (line 5660) */

@@ -6,9 +6,9 @@
  *
  * Per-unit (catalogue §0.3): the pressure state is p* = p/p_s (xscale p_s, range [-2, 20]);
  * then d(p*)/dt = k_q (q_in* - q_out*) with k_q = beta q_B/(V p_s), q_B = HK_HACT_Q_BASE, the
- * chamber's hydraulic rate (1/tau_V). beta ~ 1e9 Pa against V ~ 1e-5 m^3 gives k_q ~ 1e3 s^-1
- * at p_s = 100 bar; init refuses (naming "beta q_B/(V p_s)") a k_q the build cannot hold
- * (fixed: 3.3e4, i.e. V below ~3e-7 m^3 at beta = 1e9, p_s = 100 bar).
+ * chamber's hydraulic rate per unit flow (q_B = 1 L/min). beta = 7e8 Pa against V = 1e-5 m^3
+ * gives k_q = 117 s^-1 at p_s = 100 bar; init refuses (naming "beta q_B/(V p_s)") a k_q the
+ * build cannot hold (fixed: 3.3e4, i.e. V below ~5e-8 m^3 at beta = 1e9, p_s = 100 bar).
  *
  * Cavitation / air release are NOT modelled: a pressure below p_floor after an accepted step is
  * clamped to p_floor and counted (d[0] "clamps"); the fluid volume it adds, V dp/beta, is the
@@ -16,7 +16,7 @@
  *   int (q_in - q_out) dt + V_add(t) = V (p(t) - p(0)) / beta
  * holds to round-off (tests/m_hydraulics_act).
  * States: p [Pa] (per-unit p_s), V_add [m^3] (per-unit V p_s/beta).
- * Inputs: q_in, q_out [m^3/s] (base q_B). Output: p [Pa] (base HK_HACT_P_BASE).
+ * Inputs: q_in, q_out [m^3/s] (base q_B, 1 L/min). Output: p [Pa] (base HK_HACT_P_BASE, 1 bar).
  * Parameters: V [m^3], beta [Pa], p_s [Pa], p_floor [Pa] (< p_s), rho [kg/m^3].
  * Alone the chamber is a pure integrator; with orifices its pole is beta G/V (stiff: use
  * HK_ROSENBROCK2 or an implicit method in plants; partials are analytic and exact).

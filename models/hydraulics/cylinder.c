@@ -16,8 +16,8 @@ static const hk_var us[] = {
     {"F_L", "N", -3e4, 3e4, 0, 1, HK_X_OTHER},
 };
 static const hk_var ys[] = {
-    HK_HACT_Y_P("p1", 0.3),
-    HK_HACT_Y_P("p2", 0.3),
+    HK_HACT_Y_P("p1", 30),
+    HK_HACT_Y_P("p2", 30),
     {"x", "m", -100, 100, 0, 1, HK_X_OTHER},
     {"v", "m/s", -100, 100, 0, 1, HK_X_OTHER},
     {"F", "N", -3e4, 3e4, 0, 1, HK_X_OTHER},

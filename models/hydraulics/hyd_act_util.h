@@ -1,12 +1,8 @@
 /* hyd_act_util.h - what the volume and actuator models (chamber H8, hyd_motor H9, cylinder H10)
  * share: the port bases of pressure and flow signals and the pressure-floor clamp.
  *
- * Ports: a pressure signal is "Pa" with base HK_HACT_P_BASE (1 per-unit = 100 bar) and a flow
- * signal is "m3/s" with base HK_HACT_Q_BASE (1 per-unit = 1e-4 m^3/s = 6 L/min), so that the
- * Q15.16 build resolves 0.15 mbar and 1.5e-9 m^3/s and holds 3.3e4 bar and 3.3 m^3/s. These
- * are local definitions (models/hydraulics/hyd_util.h belongs to the orifice/valve models):
- * connected signals must share unit and scale, so the two must agree when valves are wired to
- * these models (the kernel refuses a mismatch at connect time).
+ * Ports: the library's hydraulic port scales of hyd_util.h (pressure "Pa" in bar, flow "m^3/s"
+ * in L/min), so these models connect to the orifices, valves and lines.
  *
  * Internal pressure states are per-unit of the supply pressure p_s (catalogue §0.3), declared
  * through xscale. Cavitation and air release are not modelled (the book has neither, catalogue
@@ -20,20 +16,21 @@
 
 #include "hk_model.h"
 #include "hk_real.h"
+#include "hydraulics/hyd_util.h"
 
-/** SI value of 1.0 per-unit of a pressure port [Pa]. */
-#define HK_HACT_P_BASE 1e7
-/** SI value of 1.0 per-unit of a flow port [m^3/s]. */
-#define HK_HACT_Q_BASE 1e-4
+/** SI value of 1.0 per-unit of a pressure port [Pa] (1 bar). */
+#define HK_HACT_P_BASE HK_HYD_P_SCALE
+/** SI value of 1.0 per-unit of a flow port [m^3/s] (1 L/min). */
+#define HK_HACT_Q_BASE HK_HYD_Q_SCALE
 
 /** Metadata: a pressure state (per-unit p_s through xscale) with its nominal value. */
 #define HK_HACT_X_P(name, nom) {name, "Pa", -2, 20, nom, 1, HK_X_OTHER}
 /** Metadata: the clamp-added fluid state (base from xscale). */
 #define HK_HACT_X_VADD {"V_add", "m3", 0, 3e4, 0, 1, HK_X_OTHER}
 /** Metadata: a flow input port. */
-#define HK_HACT_U_Q(name) {name, "m3/s", -10, 10, 0, HK_HACT_Q_BASE, HK_X_OTHER}
-/** Metadata: a pressure output port. */
-#define HK_HACT_Y_P(name, nom) {name, "Pa", -20, 200, nom, HK_HACT_P_BASE, HK_X_OTHER}
+#define HK_HACT_U_Q(name) {name, "m^3/s", -32767, 32767, 0, HK_HACT_Q_BASE, HK_X_OTHER}
+/** Metadata: a pressure output port (nominal in bar). */
+#define HK_HACT_Y_P(name, nom) {name, "Pa", -1e4, 1e4, nom, HK_HACT_P_BASE, HK_X_OTHER}
 /** Metadata: the parameters every model here shares (bulk modulus, supply pressure, floor). */
 #define HK_HACT_P_BETA {"beta", "Pa", 1e6, 1e11, 1e9, 1, HK_X_OTHER}
 #define HK_HACT_P_PS {"p_s", "Pa", 1e5, 1e9, 1e7, 1, HK_X_OTHER}

@@ -16,8 +16,8 @@ static const hk_var us[] = {
     {"T_L", "N m", -3e4, 3e4, 0, 1, HK_X_OTHER},
 };
 static const hk_var ys[] = {
-    HK_HACT_Y_P("p1", 0.5),
-    HK_HACT_Y_P("p2", 0.5),
+    HK_HACT_Y_P("p1", 50),
+    HK_HACT_Y_P("p2", 50),
     {"w", "rad/s", -3e4, 3e4, 0, 1, HK_X_OTHER},
     {"theta", "rad", -0.5, 0.5, 0, HK_TURN, HK_X_OTHER},
     {"T", "N m", -3e4, 3e4, 0, 1, HK_X_OTHER},

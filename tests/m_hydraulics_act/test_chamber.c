@@ -119,7 +119,7 @@ static void test_builds(void **state) {
   assert_int_equal(hk_mt_sys.d[0], 0);
 }
 
-/* beyond the envelope: 1e-3 m^3/s (10 p.u., the input range) into 1 cm^3 asks
+/* beyond the envelope: 1e-3 m^3/s (60 L/min) into 1 cm^3 asks
  * d(p*)/dt = 7e4 p.u./s, past Q15.16: the fixed build saturates and counts; the pressure keeps
  * rising (within its range over these 10 steps of 1 us), nothing wraps */
 static void test_beyond_envelope(void **state) {

@@ -167,7 +167,7 @@ static void test_builds(void **state) {
   assert_int_equal(hk_mt_sys.d[0], 0);
 }
 
-/* beyond the envelope: 1e-3 m^3/s (10 p.u.) into a 2 cm^3 chamber (a 0.2 cm^2 piston) asks
+/* beyond the envelope: 1e-3 m^3/s (60 L/min) into a 2 cm^3 chamber (a 0.2 cm^2 piston) asks
  * d(p1*)/dt = 5e4 /s, past Q15.16: the fixed build saturates and counts, nothing wraps */
 static void test_beyond_envelope(void **state) {
   (void)state;

@@ -144,7 +144,7 @@ static void test_builds(void **state) {
   hk_mt_check_builds(&sc, &tr, "motor_drive", ref_motor_drive);
 }
 
-/* beyond the envelope: 1e-3 m^3/s (10 p.u.) into 1 cm^3 asks d(p1*)/dt = 1e5 p.u./s, past
+/* beyond the envelope: 1e-3 m^3/s (60 L/min) into 1 cm^3 asks d(p1*)/dt = 1e5 p.u./s, past
  * Q15.16: the fixed build saturates and counts; p1 keeps rising, nothing wraps */
 static void test_beyond_envelope(void **state) {
   (void)state;
