@@ -8,6 +8,7 @@
 
 #include "bl_mt.h"
 #include "hydraulics/hyd_motor.h"
+#include "hydraulics/valve4.h"
 
 #include "ref/motor_drive.h"
 
@@ -163,6 +164,46 @@ static void test_beyond_envelope(void **state) {
 #endif
 }
 
+/* the ports connect to the four-way valve (H3/H4, valve4): a critical-centre valve opened to
+ * x_v* = 0.05 with no load settles at p_L = 0 and, by (4.32) with p_b = p_s, the motor speed
+ * w = C_d b x_v sqrt(p_s/rho)/D_m (the valve-controlled motor of H11 at its operating point) */
+static hk_system vm_sys;
+
+static void test_valve_connection(void **state) {
+  (void)state;
+  hk_system *s = &vm_sys;
+  hk_sys_clear(s);
+  double pm[10];
+  for (int i = 0; i < 10; i++) pm[i] = p_loss[i];
+  pm[2] = MV, pm[5] = 0, pm[7] = 0, pm[9] = -5e6;
+  assert_int_equal(hk_sys_add(s, &hk_valve4_class, "v", NULL, 0, NULL), HK_OK);
+  assert_int_equal(hk_sys_add(s, &hk_hyd_motor_class, "m", NULL, 0, pm), HK_OK);
+  assert_int_equal(hk_sys_connect(s, "v.q_1", "m.q1"), HK_OK);
+  assert_int_equal(hk_sys_connect(s, "v.q_2", "m.q2"), HK_OK);
+  assert_int_equal(hk_sys_connect(s, "m.p1", "v.p_1"), HK_OK);
+  assert_int_equal(hk_sys_connect(s, "m.p2", "v.p_2"), HK_OK);
+  assert_int_equal(hk_sys_constant(s, "v.p_s", 2e7), HK_OK);
+  assert_int_equal(hk_sys_constant(s, "v.p_r", 0), HK_OK);
+  assert_int_equal(hk_sys_constant(s, "v.x_v", 0.05), HK_OK);
+  assert_int_equal(hk_sys_constant(s, "m.T_L", 0), HK_OK);
+  assert_int_equal(hk_sys_finalize(s, HK_RK4, 1e-4, 0, NULL, HK_GUARD_STOP), HK_OK);
+  assert_int_equal(hk_sys_set_initial(s, "m.p1", 1e7), HK_OK);
+  assert_int_equal(hk_sys_set_initial(s, "m.p2", 1e7), HK_OK);
+  for (int k = 0; k < HK_N(3000); k++) assert_int_equal(hk_sys_step(s), HK_OK);
+  /* valve4 nominal: C_d = 0.6, b = 0.02 m, x_vmax = 5e-4 m, rho = 900 */
+  double w = 0.6 * 0.02 * 0.05 * 5e-4 * sqrt(2e7 / 900) / MD;
+  int iw = -1;
+  for (int i = 0; i < s->nx; i++) {
+    char nm[32];
+    hk_sys_state_name(s, i, nm, sizeof nm);
+    if (nm[0] == 'm' && nm[1] == '.' && nm[2] == 'w' && nm[3] == 0) iw = i;
+  }
+  assert_true(iw >= 0);
+  double got = hk_to_double(hk_sys_state(s, iw));
+  printf("H9 + valve4: w = %.9g rad/s, C_d b x_v sqrt(p_s/rho)/D_m = %.9g\n", got, w);
+  hk_assert_close(got / w, 1, HK_TOL(1e-4, 1e-4, 2e-3));
+}
+
 static void test_params(void **state) {
   (void)state;
   hk_mt_check_params(&hk_hyd_motor_class);
@@ -191,7 +232,7 @@ int main(void) {
       cmocka_unit_test(test_steady_state_floor), cmocka_unit_test(test_conservation),
       cmocka_unit_test(test_energy),             cmocka_unit_test(test_builds),
       cmocka_unit_test(test_beyond_envelope),    cmocka_unit_test(test_params),
-      cmocka_unit_test(test_partials),
+      cmocka_unit_test(test_partials),           cmocka_unit_test(test_valve_connection),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
