@@ -189,7 +189,7 @@ static void test_valve_connection(void **state) {
   assert_int_equal(hk_sys_finalize(s, HK_RK4, 1e-4, 0, NULL, HK_GUARD_STOP), HK_OK);
   assert_int_equal(hk_sys_set_initial(s, "m.p1", 1e7), HK_OK);
   assert_int_equal(hk_sys_set_initial(s, "m.p2", 1e7), HK_OK);
-  for (int k = 0; k < HK_N(3000); k++) assert_int_equal(hk_sys_step(s), HK_OK);
+  for (int k = 0; k < 3000; k++) assert_int_equal(hk_sys_step(s), HK_OK);
   /* valve4 nominal: C_d = 0.6, b = 0.02 m, x_vmax = 5e-4 m, rho = 900 */
   double w = 0.6 * 0.02 * 0.05 * 5e-4 * sqrt(2e7 / 900) / MD;
   int iw = -1;

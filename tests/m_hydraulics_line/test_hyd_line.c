@@ -80,7 +80,7 @@ static void test_mass(void **state) {
     hk_mt_scenario sc = {.cls = &hk_hyd_line_imp_class, .p = BOOK, .x0 = x0, .method = HK_RK4, .h = 1e-4};
     hk_mt_setup(&sc);
     double v0 = stored(&hk_mt_sys), in = 0, worst = 0;
-    for (int k = 0; k < HK_N(2000); k++) {
+    for (int k = 0; k < 2000; k++) {
       double u[2] = {0, 0};
       if (pass) in_imp(hk_sys_time(&hk_mt_sys), u, NULL);
       set_u(&hk_mt_sys, u);
@@ -135,7 +135,7 @@ static double balance(int f, double h, int n, double *scale) {
 static void test_energy(void **state) {
   (void)state;
   for (int f = 0; f < 3; f++) {
-    double s1, s2, r1 = balance(f, 2e-4, HK_N(1000), &s1), r2 = balance(f, 1e-4, HK_N(2000), &s2);
+    double s1, s2, r1 = balance(f, 2e-4, 1000, &s1), r2 = balance(f, 1e-4, 2000, &s2);
     printf("%s energy balance (heun): residual %.3g J of %.3g J at h, ratio h/(h/2) %.3f\n", CLS[f]->name, r1, s1,
            r1 / r2);
 #if HK_SCALAR == HK_SCALAR_DOUBLE
@@ -155,7 +155,7 @@ static void test_conservation(void **state) {
   hk_mt_setup(&sc);
   const double u[2] = {0, 0};
   double e0 = hk_sys_energy(&hk_mt_sys), worst = 0;
-  for (int k = 0; k < HK_N(2000); k++) {
+  for (int k = 0; k < 2000; k++) {
     set_u(&hk_mt_sys, u);
     assert_int_equal(hk_sys_step(&hk_mt_sys), HK_OK);
     worst = fmax(worst, fabs(hk_sys_energy(&hk_mt_sys) / e0 - 1));
@@ -191,7 +191,7 @@ static void test_modes(void **state) {
   hk_mt_setup(&sc);
   const double u[2] = {0, 0};
   double worst = 0;
-  for (int k = 1; k <= HK_N(1000); k++) {
+  for (int k = 1; k <= 1000; k++) {
     set_u(&hk_mt_sys, u);
     assert_int_equal(hk_sys_step(&hk_mt_sys), HK_OK);
     double t = k * 1e-4;
@@ -201,7 +201,7 @@ static void test_modes(void **state) {
     }
   }
   printf("hyd_line_imp Example 68 modes over %d periods of omega_H: largest |p_i - closed form| %.3g bar\n",
-         (int)(HK_N(1000) * 1e-4 * wh / (2 * PI)), worst);
+         (int)(1000 * 1e-4 * wh / (2 * PI)), worst);
   /* rk4 (omega h = 0.036 at the top mode); float: 6e-8 of 100 bar a step; fixed: 1.5e-5 bar quanta */
   assert_true(worst <= HK_TOL(2e-5, 5e-4, 5e-3)); /* seen: 5.3e-6, 9.7e-5, 1.1e-3 bar */
 #endif
