@@ -303,8 +303,8 @@ static void test_symmetric_load(void **state) {
   /* the build's resolution at rest (8e-7 seen in float, 0 in fixed: 2^-16 is 1.5e-5) */
   hk_assert_close((p1 + p2) / PB, (ps + pr) / PB, HK_TOL(1e-9, 1e-5, 1e-4));
   hk_assert_close(ql / qcf, 1, HK_TOL(1e-9, 2e-6, 2e-4));
-  hk_assert_close(pl / pl_ss, 1, HK_TOL(1e-8, 2e-5, 1e-3));
-  hk_assert_close(w / w_ss, 1, HK_TOL(1e-8, 2e-5, 1e-3));
+  hk_assert_close(pl / pl_ss, 1, HK_TOL(1e-8, 2e-5, 2e-4));
+  hk_assert_close(w / w_ss, 1, HK_TOL(1e-8, 2e-5, 2e-4));
   assert_int_equal(hk_num_counters.saturations, 0);
 }
 
