@@ -18,6 +18,10 @@ hk_status hk_plant_setup(const hk_plant *p, hk_system *s, hk_method m, double h,
         list[len++] = ' ';
       }
     list[len > 0 ? len - 1 : 0] = 0;
+    if (len == 0 && p->fixed_why) {
+      hk_msgf(&s->msg, "plant %s cannot run in the %s build: %s", p->name, HK_SCALAR_NAME, p->fixed_why);
+      return HK_EMETHOD;
+    }
     hk_msgf(&s->msg, "plant %s does not support method %s in the %s build (supported: %s)", p->name,
             hk_method_name(m), HK_SCALAR_NAME, list);
     return HK_EMETHOD;

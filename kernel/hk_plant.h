@@ -21,6 +21,7 @@ typedef struct hk_plant {
   double t_end;              /**< default duration [s] */
   hk_status (*build)(hk_system *s); /**< add models and connections (the system is cleared) */
   void (*defaults)(hk_system *s);   /**< set initial inputs after finalize (may be NULL) */
+  const char *fixed_why;     /**< why the fixed build has no method (methods[2] == 0), or NULL */
 } hk_plant;
 
 /** Methods the plant supports in this build. */

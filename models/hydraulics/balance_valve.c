@@ -9,6 +9,7 @@ static const hk_var us[] = {
 static const hk_var ys[] = {
     {"q_1", "m^3/s", -32767, 32767, 0, HK_HYD_Q_SCALE, HK_X_OTHER},
     {"x_v", "1", 0, 1, 0, 1, HK_X_OTHER},
+    {"q_21", "m^3/s", -32767, 32767, 0, HK_HYD_Q_SCALE, HK_X_OTHER},
 };
 /* nominal [illustrative]: spring end A = 2 cm^2, pilot A_p = 0.5 cm^2 (R = 1/3), opening at
  * p_0 = 200 bar (F_0 = 3000 N), fully open 10 bar above (K = 3e5 N/m, x_vmax = 0.5 mm), b = 20 mm,
@@ -27,7 +28,7 @@ static const hk_var ps[] = {
     {"Re_tr", "1", 1, 1e5, HK_HYD_RE_TR, 1, HK_X_OTHER},
     {"p_b", "Pa", 1e4, 1e9, 2e7, 1, HK_X_OTHER},
 };
-static const uint32_t ft[] = {7, 7};
+static const uint32_t ft[] = {7, 7, 7};
 
 static hk_status init(void *inst, const double *p, hk_msg *msg) {
   hk_balance_valve *m = inst;
@@ -68,6 +69,7 @@ static void partials(const void *inst, const hk_real *x, const int32_t *d, const
     if (j == 1) v = hk_sub(v, g);
     yu[j] = hk_mul(m->ky, v);
     yu[3 + j] = da[j];
+    yu[6 + j] = hk_neg(yu[j]);
   }
 }
 
@@ -76,7 +78,7 @@ const hk_model_class hk_balance_valve_class = {
     .section = "§4.2.9 (H7)",
     .header = "hydraulics/balance_valve.h",
     .cname = "balance_valve",
-    .nx = 0, .nu = 3, .ny = 2, .np = 12, .nd = 0,
+    .nx = 0, .nu = 3, .ny = 3, .np = 12, .nd = 0,
     .u = us, .y = ys, .p = ps,
     .feedthrough = ft,
     .size = sizeof(hk_balance_valve),

@@ -9,7 +9,9 @@
  *   q_1 = Q(A_c, p_1 - p_2) < 0 for p_1 < p_2 (free flow back through the check/relief path A_c),
  * Q odd in the drop, so q_1 is continuous (zero) where the path switches at p_1 = p_2.
  * Inputs p_1 (inlet), p_2 (outlet), p_p (pilot) [Pa] (bar ports). Outputs q_1 [m^3/s] from 1 to 2
- * (L/min port) and x_v [1] (the spool opening x_v/x_vmax); both feed through from every input.
+ * (L/min port), x_v [1] (the spool opening x_v/x_vmax) and q_21 = -q_1 [m^3/s], the same flow
+ * from 2 to 1 (the flow into the volume behind port 1, e.g. a cylinder's q1 in the circuit of
+ * seed §4.7.3, since connections carry no gain); all feed through from every input.
  * No state. Per-unit inside (hyd_util.h): pressures of p_b, flows of q_b = C_d b x_vmax
  * sqrt(p_b/rho), openings of A_m = b x_vmax (the check path is the fixed opening A_c/A_m).
  * The load holds (x_v = 0, q_1 = 0 apart from leakage elsewhere) while
@@ -45,13 +47,14 @@ static inline hk_real hk_balance_valve_open(const hk_balance_valve *p, const hk_
   return hk_clamp(*arg, HK_R(0), HK_R(1));
 }
 
-/** Outputs (q_1, x_v), uniform signature (hilkit compose). */
+/** Outputs (q_1, x_v, q_21), uniform signature (hilkit compose). */
 static inline void hk_balance_valve_y(const hk_balance_valve *p, const hk_real *x, const int32_t *d,
                                       const hk_real *u, hk_real *y) {
   hk_real arg, a = hk_balance_valve_open(p, u, &arg), dp = hk_div(hk_sub(u[0], u[1]), p->pb);
   (void)x, (void)d;
   y[0] = hk_mul(p->ky, hk_hyd_orif_q(&p->o, hk_lt(dp, HK_R(0)) ? p->ack : a, dp, NULL, NULL));
   y[1] = a;
+  y[2] = hk_neg(y[0]);
 }
 
 #endif

@@ -61,4 +61,5 @@ const hk_plant hk_plant_induction_drive = {
     1e-4,
     5.0,
     build,
-    defaults};
+    defaults,
+    NULL};

@@ -12,6 +12,17 @@ extern const hk_plant hk_plant_servo;
 /** The induction drive: induction motor on a 50 Hz supply, load with Karnopp friction. */
 extern const hk_plant hk_plant_induction_drive;
 
+/** The valve-controlled hydraulic motor: servo valve, four-way valve, motor, inertia with LuGre. */
+extern const hk_plant hk_plant_valve_motor;
+/** The crane circuit: single-rod cylinder holding a load through a balance valve. */
+extern const hk_plant hk_plant_cylinder_balance;
+/** The valve_motor's nominal parameters (SI), in each model's table order. */
+extern const double hk_valve_motor_p_sv[4], hk_valve_motor_p_valve[9], hk_valve_motor_p_motor[10],
+    hk_valve_motor_p_fric[6];
+/** The cylinder_balance's nominal parameters (SI), in each model's table order. */
+extern const double hk_cylinder_balance_p_valve[9], hk_cylinder_balance_p_pipe[5], hk_cylinder_balance_p_bv[12],
+    hk_cylinder_balance_p_cyl[14];
+
 /** The servo's nominal parameters (SI), in each model's table order. */
 extern const double hk_servo_p_motor[6], hk_servo_p_gear[1], hk_servo_p_shaft[2], hk_servo_p_load[2],
     hk_servo_p_fric[6];

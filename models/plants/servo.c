@@ -93,4 +93,5 @@ const hk_plant hk_plant_servo = {
     1e-4,
     2.0,
     build,
-    defaults};
+    defaults,
+    NULL};

@@ -32,13 +32,14 @@ static void defaults(hk_system *s) { hk_sys_set_input(s, hk_sys_find_input(s, "u
 
 const hk_plant hk_plant_servo4 = {
     "servo4", "DC motor driving an elastic two-mass load at 12 V (seed §3.5; ANCHORS.md)",
-    {SERVO_DOUBLE, SERVO_DOUBLE, SERVO_FIXED}, HK_RK4, 1e-4, 2.0, build, defaults};
+    {SERVO_DOUBLE, SERVO_DOUBLE, SERVO_FIXED}, HK_RK4, 1e-4, 2.0, build, defaults, NULL};
 
 /* L_a = 1e-5 puts the electrical pole at h*lambda = -10 for h = 1e-4: explicit methods diverge;
  * in the fixed build 1/T_a = R_a/L_a = 1e5 does not fit Q15.16, so it is a floating-point plant only */
 const hk_plant hk_plant_servo4_stiff = {
     "servo4_stiff", "servo4 with L_a = 1e-5 H: stiff electrical pole (h*lambda = -10 at h = 1e-4)",
-    {SERVO_DOUBLE, SERVO_DOUBLE, 0}, HK_ROSENBROCK2, 1e-4, 0.5, build_stiff, defaults};
+    {SERVO_DOUBLE, SERVO_DOUBLE, 0}, HK_ROSENBROCK2, 1e-4, 0.5, build_stiff, defaults,
+    "its electrical rate 1/T_a = R_a/L_a = 1e5 1/s does not fit Q15.16"};
 
 hk_status hk_servo4_init(hk_servo4 *p, const double *pm, const double *ps, const double *pl, hk_msg *msg) {
   static const double nm[6] = {1.0, 1e-3, 0.05, 1e-4, 0.0, 12.0}, ns[2] = {50, 0.01}, nl[2] = {1e-3, 1e-3};

@@ -24,7 +24,7 @@ static void test_holding_and_opening(void **state) {
   (void)state;
   hv_inst v;
   hv_init(&hk_balance_valve_class, &v, NULL);
-  double y[2], worst = 0;
+  double y[3], worst = 0;
   const double p2s[] = {0, 5e5, 20e5}, pps[] = {0, 30e5, 90e5};
   for (int i = 0; i < 3; i++)
     for (int j = 0; j < 3; j++) {
@@ -55,7 +55,7 @@ static void test_check_path(void **state) {
   (void)state;
   hv_inst v;
   hv_init(&hk_balance_valve_class, &v, NULL);
-  double y[2];
+  double y[3];
   const double ds[] = {5e5, 20e5, 100e5};
   for (int k = 0; k < 3; k++) {
     at(&v, 10e5, 10e5 + ds[k], 0, y);
