@@ -12,7 +12,7 @@ endif()
 set(HK_PYENV ${PROJECT_SOURCE_DIR}/build/pyenv CACHE PATH "Python venv with LCM's bindings (tools/pyenv.sh)")
 
 add_executable(test_p_ctl test_p_ctl.c)
-target_link_libraries(test_p_ctl PRIVATE hk_lcm_types hk_testutil hk_options ${CMOCKA_LIBRARIES} m)
+target_link_libraries(test_p_ctl PRIVATE hk_lcm_types hk_testutil hk_models hk_options ${CMOCKA_LIBRARIES} m)
 target_include_directories(test_p_ctl PRIVATE ${CMOCKA_INCLUDE_DIRS})
 add_dependencies(test_p_ctl hilkit hk_pid_servo hk_lcm_py)
 
@@ -21,7 +21,7 @@ set(env CMOCKA_MESSAGE_OUTPUT=stdout HK_HILKIT=$<TARGET_FILE:hilkit>
   HK_CTL_C=$<TARGET_FILE:hk_pid_servo> HK_CTL_PY=${PROJECT_SOURCE_DIR}/tools/controllers/pid_servo.py
   HK_PYTHONPATH=${HK_LCM_PYTHONPATH} HK_PYTHON=${HK_PYENV}/bin/python HK_WORK=${CMAKE_CURRENT_BINARY_DIR})
 # case, udpm port
-set(cases lockstep_c 7721 watchdog 7723 drop 7724)
+set(cases lockstep_c 7721 watchdog 7723 drop 7724 valve_motor 7725)
 if(EXISTS ${HK_PYENV}/bin/python OR "$ENV{CI}" STREQUAL "true")
   list(APPEND cases lockstep_py 7722)
 endif()

@@ -3,8 +3,12 @@
  * pid_servo.py in Python) started as separate processes by this driver, by pid; run inside a
  * network namespace of its own (tests/support/hk_netns.sh) on a udpm port of its own anyway.
  *
- *   test_p_ctl CASE PORT     CASE: lockstep_c | lockstep_py | watchdog | drop
+ *   test_p_ctl CASE PORT     CASE: lockstep_c | lockstep_py | watchdog | drop | valve_motor
  *
+ * valve_motor: the same C controller, bound by name to the hydraulic plant's theta_enc and its
+ * spool command u, as the book's P loop x_v = K_p (theta_d - theta_m) (seed §4.4.4, (4.106)) at
+ * the 6 dB design K_v = K_p K_q/D_m = zeta_h w_h = 40 1/s (4.113), checked against the loop's
+ * closed form. *
  * The verdicts come from what the plant logged (LCM event log read back with liblcm's
  * lcm/eventlog.h reader, decoded with the generated types) and from the plant's own summary,
  * not from the controller's opinion of itself; the controller's summary line is printed.
@@ -31,6 +35,7 @@
 #include "hilkit_status_t.h"
 #include "hk_lcm_msg.h"
 #include "hk_test.h"
+#include "plants/plants.h"
 
 /* one encoder count of the servo (4096 counts/rev) */
 #define COUNT (2.0 * 3.14159265358979323846 / 4096.0)
@@ -126,30 +131,34 @@ static void kill_all(void) {
 
 static void path(char *buf, size_t n, const char *name) { snprintf(buf, n, "%s/%s_%s", g_work, g_case, name); }
 
-/* the plant: hilkit run servo --lcm on --url URL --pace PACE --t T --log LOG [extra...] */
-static pid_t start_plant(const char *pace, const char *t, const char *log, const char *timeout,
-                         const char *tag) {
+/* the plant: hilkit run PLANT --lcm on --url URL --pace PACE --t T --log LOG [extra...] */
+static pid_t start_plant_named(const char *plant, const char *pace, const char *t, const char *log,
+                               const char *timeout, const char *tag) {
   static char out[512], err[512];
   path(out, sizeof out, tag);
   strncat(out, ".plant.out", sizeof out - strlen(out) - 1);
   path(err, sizeof err, tag);
   strncat(err, ".plant.err", sizeof err - strlen(err) - 1);
-  char *argv[] = {(char *)env("HK_HILKIT"), "run", "servo", "--lcm", "on", "--url", g_url,
+  char *argv[] = {(char *)env("HK_HILKIT"), "run", (char *)plant, "--lcm", "on", "--url", g_url,
                   "--prefix", PREFIX, "--pace", (char *)pace, "--t", (char *)t, "--log",
                   (char *)log, "--timeout", (char *)timeout, "--rt-priority", "0", "--mlock",
                   "off", NULL};
   return spawn(argv, out, err);
 }
 
-/* a controller: C (py = 0) or Python (py = 1), with up to 4 extra arguments */
-static pid_t start_ctl(int py, const char *tag, const char *a1, const char *a2, const char *a3,
-                       const char *a4) {
+static pid_t start_plant(const char *pace, const char *t, const char *log, const char *timeout,
+                         const char *tag) {
+  return start_plant_named("servo", pace, t, log, timeout, tag);
+}
+
+/* a controller: C (py = 0) or Python (py = 1), with the NULL-terminated extra arguments */
+static pid_t start_ctl_v(int py, const char *tag, const char *const *extra) {
   char out[512], err[512];
   path(out, sizeof out, tag);
   strncat(out, ".ctl.out", sizeof out - strlen(out) - 1);
   path(err, sizeof err, tag);
   strncat(err, ".ctl.err", sizeof err - strlen(err) - 1);
-  char *argv[16];
+  char *argv[40];
   int n = 0;
   if (py) {
     setenv("PYTHONPATH", env("HK_PYTHONPATH"), 1);
@@ -163,11 +172,19 @@ static pid_t start_ctl(int py, const char *tag, const char *a1, const char *a2, 
   argv[n++] = "--prefix";
   argv[n++] = PREFIX;
   argv[n++] = "--quiet";
-  const char *extra[] = {a1, a2, a3, a4};
-  for (int k = 0; k < 4; k++)
-    if (extra[k]) argv[n++] = (char *)extra[k];
+  for (int k = 0; extra && extra[k] && n < 39; k++) argv[n++] = (char *)extra[k];
   argv[n] = NULL;
   return spawn(argv, out, err);
+}
+
+/* a controller with up to 4 extra arguments */
+static pid_t start_ctl(int py, const char *tag, const char *a1, const char *a2, const char *a3,
+                       const char *a4) {
+  const char *extra[] = {a1, a2, a3, a4, NULL};
+  int n = 0;
+  while (n < 4 && extra[n]) n++;
+  extra[n] = NULL;
+  return start_ctl_v(py, tag, extra);
 }
 
 /* ---- reading results ---- */
@@ -507,6 +524,72 @@ static void test_drop(void **state) {
   assert_int_equal(out.n, 1000);
 }
 
+/* the regularised orifice (4.13)-(4.14) in per-unit of q_b and p_s, written out from the book
+ * for the rest-state bound below: opening a, drop d, e = F_tr/(A_m p_s) */
+static double orifice_pu(double a, double d, double e) {
+  double x = a * d / e;
+  return x < 1.0 ? sqrt(e / 2.0) * sqrt(a) * x * (3.0 - x) : a * sqrt(2.0 * d);
+}
+
+/* e: the hydraulic motor under the book's P loop (seed §4.4.4): K_q/D_m from the plant's own
+ * parameters (the critical-centre null gain (4.37) over the displacement), K_p for the 6 dB design
+ * K_v = zeta_h w_h = 40 1/s (4.113). The loop is then nearly first order, theta/theta_d =
+ * 1/(1 + s/K_v) below w_h (4.107), so a 1 rad step rises 10 % to 90 % in ln 9/K_v = 55 ms with
+ * no overshoot; the lockstep's one-period delay and the resonance (zeta_h = 0.1 at w_h = 400
+ * rad/s) move that by a few ms. At rest the spool x_v = K_p e feeds the leakage: the land flow
+ * (4.13) at the drop (p_s - p_L)/2 (symmetric load, (4.28)) equals (C_im + C_lk) p_L, and the
+ * friction holds at most |p_L| = F_s/D_m; that opening over K_p, plus half an encoder count, bounds
+ * the final error (the small opening is inside the laminar band: half the turbulent flow). */
+static void test_valve_motor(void **state) {
+  (void)state;
+  const double *pv = hk_valve_motor_p_valve, *pm = hk_valve_motor_p_motor, *pf = hk_valve_motor_p_fric;
+  double p_s = 2e7, am = pv[0] * pv[1];
+  double kq = pv[3] * am * sqrt(p_s / pv[4]); /* q_b = C_d b x_vmax sqrt(p_s/rho), K_q0 of (4.37) */
+  double kqd = kq / pm[0], kp = 40.0 / kqd, k_v = kp * kqd, rise = log(9.0) / k_v;
+  double ftr = 9.0 * pv[6] * pv[6] * pv[4] * pv[5] * pv[5] * 3.14159265358979323846 / (32.0 * pv[3] * pv[3]);
+  double e_l = ftr / (am * p_s), p_l = pf[4] / pm[0], d = (p_s - p_l) / (2.0 * p_s);
+  double need = (pm[4] + pv[8]) * p_l / kq, lo = 0, hi = 1;
+  for (int k = 0; k < 100; k++) {
+    double m = 0.5 * (lo + hi);
+    if (orifice_pu(m, d, e_l) < need) lo = m;
+    else hi = m;
+  }
+  double e_rest = hi / kp + 0.5 * COUNT;
+  char kps[32];
+  snprintf(kps, sizeof kps, "%.6f", kp);
+  char log[512];
+  path(log, sizeof log, "vm");
+  strncat(log, ".lcmlog", sizeof log - strlen(log) - 1);
+  pid_t pl = start_plant_named("valve_motor", "lockstep", "1.5", log, "2", "vm");
+  const char *extra[] = {"--y", "theta_enc", "--u", "u", "--kp", kps, "--ki", "0", "--kd", "0", "--umax", "1",
+                         "--ref", "step:1:0.1", "--t", "1.5", NULL};
+  pid_t ct = start_ctl_v(0, "vm", extra);
+  int rp = reap(pl, 60);
+  kill(ct, SIGTERM);
+  int rc = reap(ct, 10);
+  assert_int_equal(rp, 0);
+  assert_int_equal(rc, 0);
+  summary s = ctl_summary("vm");
+  long long miss = plant_count("vm", "lockstep misses ");
+  long long taken = plant_count("vm", "commands: ");
+  assert_int_equal(miss, 0);
+  assert_int_equal(taken, 1500);
+  const char *line = slurp("vm", ".ctl.out");
+  double r = kv(line, "rise_s"), os = kv(line, "overshoot_pct");
+  /* the plant's own record: the last logged OUTPUTS */
+  read_log(log, PREFIX "OUTPUTS", &g_a, 0);
+  assert_int_equal(g_a.n, 1500);
+  hilkit_outputs_t o = out_at(&g_a, g_a.n - 1);
+  double e = 1.0 - o.value[0];
+  print_message("valve_motor P loop: K_q/D_m = %.4f 1/s, K_p = %.4f, K_v = %.2f 1/s; rise %.3f s (ln 9/K_v = "
+                "%.3f s), overshoot %.2f %%, final e %.3g rad logged (bound %.3g), %lld commands\n",
+                kqd, kp, k_v, r, rise, os, e, e_rest, taken);
+  assert_true(r > 0.7 * rise && r < 1.3 * rise);
+  assert_true(os < 5.0);
+  assert_true(fabs(e) <= e_rest);
+  (void)s;
+}
+
 static int teardown(void **state) {
   (void)state;
   kill_all();
@@ -515,7 +598,7 @@ static int teardown(void **state) {
 
 int main(int argc, char **argv) {
   if (argc != 3) {
-    fprintf(stderr, "usage: test_p_ctl lockstep_c|lockstep_py|watchdog|drop PORT\n");
+    fprintf(stderr, "usage: test_p_ctl lockstep_c|lockstep_py|watchdog|drop|valve_motor PORT\n");
     return 2;
   }
   g_case = argv[1];
@@ -528,9 +611,10 @@ int main(int argc, char **argv) {
       cmocka_unit_test_teardown(test_lockstep_py, teardown),
       cmocka_unit_test_teardown(test_watchdog, teardown),
       cmocka_unit_test_teardown(test_drop, teardown),
+      cmocka_unit_test_teardown(test_valve_motor, teardown),
   };
-  const char *names[] = {"lockstep_c", "lockstep_py", "watchdog", "drop"};
-  for (int k = 0; k < 4; k++)
+  const char *names[] = {"lockstep_c", "lockstep_py", "watchdog", "drop", "valve_motor"};
+  for (int k = 0; k < 5; k++)
     if (!strcmp(g_case, names[k])) {
       const struct CMUnitTest one[] = {all[k]};
       return cmocka_run_group_tests_name(names[k], one, NULL, NULL);

@@ -4,7 +4,7 @@
  *
  *   hk_pid_servo [--url URL] [--prefix P] [--kp KP] [--ki KI] [--kd KD] [--tf S] [--umax V]
  *                [--iband RAD] [--idead RAD] [--ref PROFILE] [--settle S] [--t S] [--idle S]
- *                [--drop-step N] [--quiet]
+ *                [--drop-step N] [--y NAME] [--u NAME] [--quiet]
  *
  * PROFILE: step[:AMP[:T0]] (default step:1:0.1, a step to AMP rad at plant time T0) or
  * square[:AMP[:PERIOD[:T0]]] (0 before T0, then +AMP for half a period, -AMP for the other).
@@ -27,8 +27,10 @@
  *
  * Protocol (ports/lcm/msg): answer each outputs_t once with step = its step; an outputs_t whose
  * step is <= the last one answered is a duplicate (the plant re-sends step 0 until its first
- * command arrives) and is ignored. Signals are bound by name from <P>DESC (theta_enc, u_a)
- * when one arrives, else theta_enc is index 0 and u_a the only input. --drop-step N withholds
+ * command arrives) and is ignored. Signals are bound by name from <P>DESC (the measured angle
+ * --y, default theta_enc, and the actuator input --u, default u_a) when one arrives, else the
+ * angle is index 0 and the input the only one. With --y theta_enc --u u the same controller
+ * closes the book's P loop on the valve_motor plant (x_v = K_p (theta_d - theta_m), (4.106)). --drop-step N withholds
  * the answer to step N (the lockstep miss test); the controller state advances as usual.
  *
  * Exit: SIGINT/SIGTERM, plant time >= --t, or the plant silent for --idle s (default 3) after
@@ -60,7 +62,7 @@
 /* ---- options (the law's in hk_pid_law.h) ---- */
 
 typedef struct hk_pid_opts {
-  const char *url, *prefix;
+  const char *url, *prefix, *y_name, *u_name;
   double t_stop, idle;
   int64_t drop_step;
   int quiet;
@@ -134,10 +136,10 @@ static void on_desc(const lcm_recv_buf_t *rb, const char *ch, void *user) {
   }
   int th = -1, ui = -1;
   for (int k = 0; k < d.n_out && k < HILKIT_CHANNEL_DESC_T_MAX_SIGNALS; k++)
-    if (d.out_name[k] && !strcmp(d.out_name[k], "theta_enc"))
+    if (d.out_name[k] && !strcmp(d.out_name[k], O.y_name))
       th = k;
   for (int k = 0; k < d.n_in && k < HILKIT_CHANNEL_DESC_T_MAX_SIGNALS; k++)
-    if (d.in_name[k] && !strcmp(d.in_name[k], "u_a"))
+    if (d.in_name[k] && !strcmp(d.in_name[k], O.u_name))
       ui = k;
   if (th >= 0 && ui >= 0 && d.n_in >= 1) {
     g_in_theta = th;
@@ -146,8 +148,8 @@ static void on_desc(const lcm_recv_buf_t *rb, const char *ch, void *user) {
     for (int k = 0; k < d.n_in; k++)
       g_safe[k] = d.in_safe[k];
   } else if (!O.quiet) {
-    fprintf(stderr, "hk_pid_servo: DESC of '%s' has no theta_enc/u_a: keeping index 0\n",
-            d.plant ? d.plant : "?");
+    fprintf(stderr, "hk_pid_servo: DESC of '%s' has no %s/%s: keeping index 0\n", d.plant ? d.plant : "?",
+            O.y_name, O.u_name);
   }
   hilkit_channel_desc_t_decode_cleanup(&d);
 }
@@ -159,7 +161,10 @@ static void usage(FILE *f) {
           "usage: hk_pid_servo [--url URL] [--prefix P] [--kp KP] [--ki KI] [--kd KD] [--tf S]\n"
           "                    [--umax V] [--iband RAD] [--idead RAD]\n"
           "                    [--ref step[:AMP[:T0]] | square[:AMP[:PERIOD[:T0]]]]\n"
-          "                    [--settle S] [--t S] [--idle S] [--drop-step N] [--quiet]\n");
+          "                    [--settle S] [--t S] [--idle S] [--drop-step N] [--y NAME] [--u NAME]\n"
+          "                    [--quiet]\n"
+          "  --y NAME  the plant output to control (default theta_enc)\n"
+          "  --u NAME  the plant input it drives (default u_a)\n");
 }
 
 static int num(const char *s, double *v) { return hk_pid_num(s, v); }
@@ -169,6 +174,8 @@ static int parse_ref(const char *s) { return hk_pid_parse_ref(&L, s); }
 int main(int argc, char **argv) {
   O.url = "udpm://239.255.76.67:7667?ttl=0";
   O.prefix = "HK_SERVO_";
+  O.y_name = "theta_enc";
+  O.u_name = "u_a";
   hk_pid_law_default(&L);
   O.idle = 3.0;
   O.drop_step = -1;
@@ -193,6 +200,8 @@ int main(int argc, char **argv) {
     if (!strcmp(a, "--url")) O.url = v;
     else if (!strcmp(a, "--prefix")) O.prefix = v;
     else if (!strcmp(a, "--ref")) ok = parse_ref(v);
+    else if (!strcmp(a, "--y")) O.y_name = v;
+    else if (!strcmp(a, "--u")) O.u_name = v;
     else if (!(ok = num(v, &x))) {}
     else if (hk_pid_law_option(&L, a, x, &ok)) {}
     else if (!strcmp(a, "--t")) ok = (O.t_stop = x) >= 0.0;
