@@ -1,0 +1,53 @@
+/* cart_double_pendulum.h - two independent inverted pendula on one cart driven by a DC motor
+ * through a pulley, voltage input (the "double inverted pendulum" of the seed: two pendula side
+ * by side, not one on top of the other).
+ *
+ * Seed §7.5.2 (catalogue models-ch6-13.md §3.5), eqs (7.169)-(7.171) with the motor inserted by
+ * (7.172), F = (K_T/r) i_a - (J_m/r^2) dv/dt, and its armature (seed §3.3, E5, (3.27)):
+ *   Mt dv/dt + sum_k m_k L_k cos(th_k) dw_k/dt = sum_k m_k L_k w_k^2 sin(th_k) + (K/r) i_a - b v + F_d,
+ *   m_k L_k^2 dw_k/dt + m_k L_k cos(th_k) dv/dt = m_k g L_k sin(th_k),   k = b, c,
+ *   L_a di_a/dt = u_a - R_a i_a - (K/r) v,        Mt = m_v + J_m/r^2 + m_b + m_c,
+ * solved with the closed-form inverse of the 3x3 arrow-shaped mass matrix (rigs/rig_util.h).
+ * Conventions, armature, parameter referral, envelope and hazards as cart_pendulum.h.
+ *
+ * States: x [m], th_b, th_c [rad] in turns (scale HK_TURN, wrapped to [-0.5, 0.5) at the
+ * hanging position, whole turns in d[0], d[1]), v [m/s], w_b, w_c [rad/s], i* = i_a/I_b
+ * (I_b = U_n/R_a, xscale). Inputs u_a [V], F_d [N]. Outputs x, th_b, th_c, v, w_b, w_c, i_a [A];
+ * no feedthrough.
+ * Nominal parameters [illustrative]: the cart_pendulum rig with a second, shorter point mass
+ * m_c 0.1 kg at L_c 0.15 m.
+ * Energy: V = Mt v^2/2 + sum_k [m_k L_k cos(th_k) v w_k + m_k L_k^2 w_k^2/2 + m_k g L_k cos(th_k)]
+ *   + L_a i_a^2/2, dV/dt = u_a i_a - R_a i_a^2 - b v^2 + F_d v.
+ * Linearised upright, free cart (K -> 0, b = 0), m = Mt - m_b - m_c: s^2 = sigma with
+ *   m L_b L_c sigma^2 - g[(m + m_c) L_b + (m + m_b) L_c] sigma + Mt g^2 = 0 (two unstable
+ *   poles; the pendula of unequal length are controllable from the one cart force).
+ * Recommended: rosenbrock2 at h <= 1 ms (the armature is stiff, see cart_pendulum.h).
+ */
+#ifndef HK_CART_DOUBLE_PENDULUM_H
+#define HK_CART_DOUBLE_PENDULUM_H
+
+#include "rigs/rig_util.h"
+
+/** Coefficients derived at init. */
+typedef struct hk_cart_double_pendulum {
+  hk_rig_cart c;
+} hk_cart_double_pendulum;
+
+/** The class descriptor. */
+extern const hk_model_class hk_cart_double_pendulum_class;
+
+/** Outputs (x, th_b, th_c, v, w_b, w_c, i_a), uniform signature (hilkit compose). */
+static inline void hk_cart_double_pendulum_y(const hk_cart_double_pendulum *p, const hk_real *x, const int32_t *d,
+                                             const hk_real *u, hk_real *y) {
+  (void)d, (void)u;
+  hk_rig_cart_y(&p->c, x, y);
+}
+
+/** Derivatives, uniform signature (hilkit compose); u = (u_a, F_d). */
+static inline void hk_cart_double_pendulum_dx(const hk_cart_double_pendulum *p, const hk_real *x,
+                                              const int32_t *d, const hk_real *u, hk_real *dx) {
+  (void)d;
+  hk_rig_cart_dx(&p->c, x, u, dx);
+}
+
+#endif

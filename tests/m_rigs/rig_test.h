@@ -1,0 +1,129 @@
+/* rig_test.h - helpers the rig tests share: SI states of the harness system, the discrete
+ * energy balance with the test's own storage function and power, zero crossings, the
+ * beyond-envelope run. */
+#ifndef RIG_TEST_H
+#define RIG_TEST_H
+
+#include <math.h>
+#include <string.h>
+
+#include "hk_mtest.h"
+#include "model_util.h"
+
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
+/** A storage function or a power from SI states x (angles in rad), SI inputs u, SI params p. */
+typedef double (*rig_fn)(const double *x, const double *u, const double *p);
+
+/** All states of the harness system in SI (angles wrapped, in rad). */
+static inline void rig_xs(double *x) {
+  const hk_system *s = &hk_mt_sys;
+  for (int i = 0; i < s->m[0].cls->nx; i++)
+    x[i] = hk_to_double(hk_sys_state(s, i)) * hk_model_xscale(s->m[0].cls, s->m[0].data, i);
+}
+
+/** Total angle [rad] of wrapped angle state i with turn count d[k]. */
+static inline double rig_angle(int i, int k) {
+  return hk_turns_to_rad(hk_sys_state(&hk_mt_sys, i), hk_mt_sys.d[hk_mt_sys.m[0].d0 + k]);
+}
+
+/** |V(end) - V(0) - integral of P| / max |V| - V(0)| over the run: the inputs enter as the
+ *  model saw them (ZOH), the power by the trapezoidal rule per step (simpson = 0, second-order
+ *  methods) or Simpson's rule over step pairs with the inputs held over the pair (simpson = 1,
+ *  RK4), so the residual falls as h^p. */
+static inline double rig_energy_residual(const hk_mt_scenario *sc, rig_fn v, rig_fn pw, int simpson) {
+  hk_system *s = &hk_mt_sys;
+  const hk_model_class *c = sc->cls;
+  double p[HK_MAX_PARAMS], u[HK_MODEL_MAX_INPUTS], x[HK_MODEL_MAX_STATES];
+  hk_mt_setup(sc);
+  memcpy(p, s->p + s->m[0].p0, sizeof(double) * c->np);
+  rig_xs(x);
+  for (int i = 0; i < c->nu; i++) u[i] = 0;
+  double v0 = v(x, u, p), vmax = 0, integral = 0, h = sc->h;
+  int hold = simpson ? 2 : 1;
+  for (int k = 0; k + hold <= sc->nsteps; k += hold) {
+    sc->input(hk_sys_time(s), u, sc->ctx);
+    for (int i = 0; i < c->nu; i++) {
+      hk_sys_set_input(s, i, hk_from_double(u[i]));
+      u[i] = hk_to_double(hk_from_double(u[i]));
+    }
+    rig_xs(x);
+    double p0 = pw(x, u, p), p1, p2 = 0;
+    assert_int_equal(hk_sys_step(s), HK_OK);
+    rig_xs(x);
+    p1 = pw(x, u, p);
+    if (simpson) {
+      assert_int_equal(hk_sys_step(s), HK_OK);
+      rig_xs(x);
+      p2 = pw(x, u, p);
+      integral += 2 * h / 6 * (p0 + 4 * p1 + p2);
+    } else {
+      integral += h / 2 * (p0 + p1);
+    }
+    vmax = fmax(vmax, fabs(v(x, u, p) - v0));
+  }
+  return fabs(v(x, u, p) - v0 - integral) / vmax;
+}
+
+/** Residuals at h and h/2; returns their ratio (and the residual at h in *r1). */
+static inline double rig_energy_order(hk_mt_scenario sc, rig_fn v, rig_fn pw, int simpson, double *r1) {
+  double a = rig_energy_residual(&sc, v, pw, simpson);
+  sc.h /= 2, sc.nsteps *= 2;
+  double b = rig_energy_residual(&sc, v, pw, simpson);
+  print_message("%s energy residual %s: %.3g at h, %.3g at h/2, ratio %.2f\n", sc.cls->name,
+                hk_method_name(sc.method), a, b, a / b);
+  if (r1) *r1 = a;
+  return a / b;
+}
+
+/** Angular frequency [rad/s] of an oscillation from the zero crossings of sin(state i) (for
+ *  an oscillation about the hanging position, sin th = -(th - pi), whatever the wrap), by
+ *  linear interpolation, over the scenario's steps. */
+static inline double rig_crossing_freq(const hk_mt_scenario *sc, int i) {
+  hk_system *s = &hk_mt_sys;
+  hk_mt_setup(sc);
+  double prev = sin(hk_to_double(hk_sys_state(s, i)) * HK_TURN), t0 = -1, t1 = -1;
+  int nc = 0;
+  for (int k = 0; k < sc->nsteps; k++) {
+    assert_int_equal(hk_sys_step(s), HK_OK);
+    double now = sin(hk_to_double(hk_sys_state(s, i)) * HK_TURN);
+    if ((prev < 0) != (now < 0)) {
+      double t = hk_sys_time(s) - sc->h * now / (now - prev);
+      if (nc == 0) t0 = t;
+      t1 = t, nc++;
+    }
+    prev = now;
+  }
+  assert_true(nc >= 3);
+  return M_PI * (nc - 1) / (t1 - t0);
+}
+
+/** Beyond the envelope: the scenario run with the counters reset; in the fixed build the
+ *  saturations must be counted; in every build output `out` must end with the sign `sign`
+ *  and never take the other one (nothing wraps). */
+static inline void rig_beyond(const hk_mt_scenario *sc, int out, int sign) {
+  hk_mt_setup(sc);
+  hk_num_reset();
+  double u[HK_MODEL_MAX_INPUTS] = {0};
+  for (int k = 0; k < sc->nsteps; k++) {
+    if (sc->input) {
+      sc->input(hk_sys_time(&hk_mt_sys), u, sc->ctx);
+      for (int i = 0; i < sc->cls->nu; i++) hk_sys_set_input(&hk_mt_sys, i, hk_from_double(u[i]));
+    }
+    assert_int_equal(hk_sys_step(&hk_mt_sys), HK_OK);
+    double y = hk_to_double(hk_sys_get_output(&hk_mt_sys, out));
+    assert_true(sign > 0 ? y >= 0 : y <= 0);
+  }
+  hk_sys_update_outputs(&hk_mt_sys);
+  double y = hk_to_double(hk_sys_get_output(&hk_mt_sys, out));
+  assert_true(sign > 0 ? y > 0 : y < 0);
+  uint32_t sat = hk_num_counters.saturations;
+  print_message("%s beyond the envelope: %u saturations, output %d = %g\n", sc->cls->name, (unsigned)sat, out, y);
+#if HK_SCALAR == HK_SCALAR_FIXED
+  assert_true(sat > 0);
+#endif
+}
+
+#endif
