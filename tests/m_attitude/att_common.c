@@ -1,0 +1,90 @@
+/* att_common.c - shared attitude-test helpers (att_common.h). */
+#include "att_common.h"
+
+#include <math.h>
+#include <stdio.h>
+
+#include "hk_test.h"
+
+void att_x(double *x) {
+  const hk_system *s = &hk_mt_sys;
+  const hk_model_class *c = s->m[0].cls;
+  for (int i = 0; i < c->nx; i++) x[i] = hk_to_double(hk_sys_state(s, i)) * hk_model_xscale(c, s->m[0].data, i);
+}
+
+static void set_u(const hk_mt_scenario *sc, double t, double *u) {
+  hk_system *s = &hk_mt_sys;
+  for (int i = 0; i < sc->cls->nu; i++) u[i] = sc->cls->u[i].nominal * sc->cls->u[i].scale;
+  if (sc->input) sc->input(t, u, sc->ctx);
+  for (int i = 0; i < sc->cls->nu; i++) hk_sys_set_input(s, i, hk_from_double(u[i] / s->sig_scale[s->ext_in_sig[i]]));
+}
+
+static void step(void) {
+  hk_system *s = &hk_mt_sys;
+  if (hk_sys_step1(s) != HK_OK || hk_sys_step2(s) != HK_OK) fail_msg("step refused: %s", s->msg.text);
+}
+
+double att_balance(const hk_mt_scenario *sc, att_power_fn power, void *ctx) {
+  hk_system *s = &hk_mt_sys;
+  double x[HK_MODEL_MAX_STATES], u[HK_MODEL_MAX_INPUTS], w = 0, worst = 0;
+  hk_mt_setup(sc);
+  double e0 = hk_sys_energy(s);
+  for (int k = 0; k < sc->nsteps; k++) {
+    set_u(sc, hk_sys_time(s), u);
+    att_x(x);
+    double p0 = power(x, u, ctx);
+    step();
+    att_x(x);
+    w += 0.5 * sc->h * (p0 + power(x, u, ctx));
+    double r = fabs(hk_sys_energy(s) - e0 - w);
+    if (r > worst) worst = r;
+  }
+  return worst;
+}
+
+double att_drift(const hk_mt_scenario *sc, att_inv_fn inv, void *ctx) {
+  hk_system *s = &hk_mt_sys;
+  double x[HK_MODEL_MAX_STATES], u[HK_MODEL_MAX_INPUTS], worst = 0;
+  hk_mt_setup(sc);
+  att_x(x);
+  double v0 = inv(x, ctx);
+  for (int k = 0; k < sc->nsteps; k++) {
+    set_u(sc, hk_sys_time(s), u);
+    step();
+    att_x(x);
+    double r = fabs(inv(x, ctx) - v0);
+    if (r > worst) worst = r;
+  }
+  return worst;
+}
+
+void att_expect_order(const char *what, double r, double r2, double lo, double hi) {
+  printf("%s: residual %.3g at h, %.3g at h/2, ratio %.2f (%s)\n", what, r, r2, r / r2, HK_SCALAR_NAME);
+#if HK_SCALAR == HK_SCALAR_DOUBLE
+  if (!(r / r2 >= lo && r / r2 <= hi)) fail_msg("%s: ratio %.3g outside [%g, %g]", what, r / r2, lo, hi);
+#else
+  (void)lo, (void)hi;
+#endif
+}
+
+void att_q_axis(double a, const double *k, double *q) {
+  q[0] = cos(a / 2);
+  for (int i = 0; i < 3; i++) q[1 + i] = k[i] * sin(a / 2);
+}
+
+void att_q_mul(const double *p, const double *q, double *r) {
+  r[0] = p[0] * q[0] - p[1] * q[1] - p[2] * q[2] - p[3] * q[3];
+  r[1] = p[0] * q[1] + q[0] * p[1] + p[2] * q[3] - p[3] * q[2];
+  r[2] = p[0] * q[2] + q[0] * p[2] + p[3] * q[1] - p[1] * q[3];
+  r[3] = p[0] * q[3] + q[0] * p[3] + p[1] * q[2] - p[2] * q[1];
+}
+
+void att_rodrigues(double a, const double *k, double *R) {
+  double K[9] = {0, -k[2], k[1], k[2], 0, -k[0], -k[1], k[0], 0}, s = sin(a), c = 1 - cos(a);
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 3; j++) {
+      double kk = 0;
+      for (int l = 0; l < 3; l++) kk += K[3 * i + l] * K[3 * l + j];
+      R[3 * i + j] = (i == j) + s * K[3 * i + j] + c * kk;
+    }
+}
