@@ -2,3 +2,4 @@
 # cart_double_pendulum, furuta
 hk_add_test(m_rig_cart SOURCES test_rig_cart.c BUILDS double float fixed)
 hk_add_test(m_rig_double SOURCES test_rig_double.c BUILDS double float fixed)
+hk_add_test(m_rig_furuta SOURCES test_rig_furuta.c BUILDS double float fixed)

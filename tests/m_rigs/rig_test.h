@@ -100,6 +100,15 @@ static inline double rig_crossing_freq(const hk_mt_scenario *sc, int i) {
   return M_PI * (nc - 1) / (t1 - t0);
 }
 
+/** The frequency at zero amplitude: rig_crossing_freq of the scenario sc0 (amplitude a) and
+ *  sc1 (amplitude 2a), extrapolated in a^2 (the leading amplitude dependence of a symmetric
+ *  oscillation): (4 f(a) - f(2a))/3. Prints both. */
+static inline double rig_freq0(const hk_mt_scenario *sc0, const hk_mt_scenario *sc1, int i) {
+  double f1 = rig_crossing_freq(sc0, i), f2 = rig_crossing_freq(sc1, i);
+  print_message("%s: %.7f rad/s at a, %.7f at 2a\n", sc0->cls->name, f1, f2);
+  return (4 * f1 - f2) / 3;
+}
+
 /** Beyond the envelope: the scenario run with the counters reset; in the fixed build the
  *  saturations must be counted; in every build output `out` must end with the sign `sign`
  *  and never take the other one (nothing wraps). */

@@ -63,18 +63,20 @@ static void test_hanging_oscillation(void **state) {
   double p[NP];
   nominal(p);
   p[K] = 1e-9, p[B] = 0, p[LA] = 0.05; /* the motor decoupled: a free cart of mass m_v + J_m/r^2 */
-  /* amplitude: the frequency falls as about a^2/16 (1e-6 at 0.0005 turns, 1.6e-5 at 0.002);
-   * float and fixed need more: near the hanging position (+-0.5 turns) a float angle has a
+  /* amplitudes a and 2a, extrapolated to 0 in a^2 (the frequency falls as about a^2/16);
+   * float and fixed need larger a: near the hanging position (+-0.5 turns) a float angle has a
    * 6e-8-turn ulp against per-step increments of 1e-6 turns, fixed point a 1.5e-5-turn LSB */
   const double a = HK_TOL(0.0005, 0.002, 0.002);
-  const double x0[] = {0, (0.5 - a) * HK_TURN, 0, 0, 0};
+  const double x0[] = {0, (0.5 - a) * HK_TURN, 0, 0, 0}, x1[] = {0, (0.5 - 2 * a) * HK_TURN, 0, 0, 0};
   hk_mt_scenario sc = {.cls = &hk_cart_pendulum_class, .p = p, .x0 = x0, .method = HK_RK4, .h = 1e-3,
                        .nsteps = 3000};
+  hk_mt_scenario sc1 = sc;
+  sc1.x0 = x1;
   double mt = mt_of(p), w = sqrt(p[G] * mt / ((mt - p[MB]) * p[LB]));
-  double got = rig_crossing_freq(&sc, 1);
-  print_message("cart_pendulum hanging oscillation: %.6f rad/s, closed form %.6f (rel %.2g)\n", got, w,
-                fabs(got / w - 1));
-  hk_assert_close(got / w, 1.0, HK_TOL(3e-6, 1e-4, 3e-4));
+  double got = rig_freq0(&sc, &sc1, 1);
+  print_message("cart_pendulum hanging oscillation: %.7f rad/s (extrapolated), closed form %.7f (rel %.2g)\n", got,
+                w, fabs(got / w - 1));
+  hk_assert_close(got / w, 1.0, HK_TOL(1e-8, 1e-4, 3e-4));
 }
 
 static void test_steady_speed(void **state) {

@@ -83,12 +83,15 @@ static void test_hanging_modes(void **state) {
     double ratio = (p[G] - p[LB] * w[k] * w[k]) / (p[G] - p[LC] * w[k] * w[k]), a = HK_TOL(0.0005, 0.002, 0.002);
     double ab = fabs(ratio) > 1 ? a / fabs(ratio) : a, ac = ab * ratio;
     double x0[] = {0, (0.5 - ab) * HK_TURN, (0.5 - ac) * HK_TURN, 0, 0, 0, 0};
+    double x1[] = {0, (0.5 - 2 * ab) * HK_TURN, (0.5 - 2 * ac) * HK_TURN, 0, 0, 0, 0};
     hk_mt_scenario sc = {.cls = &hk_cart_double_pendulum_class, .p = p, .x0 = x0, .method = HK_RK4, .h = 5e-4,
                          .nsteps = 4000};
-    double got = rig_crossing_freq(&sc, fabs(ratio) > 1 ? 2 : 1);
+    hk_mt_scenario sc1 = sc;
+    sc1.x0 = x1;
+    double got = rig_freq0(&sc, &sc1, fabs(ratio) > 1 ? 2 : 1); /* extrapolated to a = 0 in a^2 */
     print_message("cart_double_pendulum hanging mode %d: %.6f rad/s, closed form %.6f (rel %.2g)\n", k, got, w[k],
                   fabs(got / w[k] - 1));
-    hk_assert_close(got / w[k], 1.0, HK_TOL(5e-6, 1.5e-4, 1e-3));
+    hk_assert_close(got / w[k], 1.0, HK_TOL(1e-8, 1.5e-4, 1e-3));
   }
 }
 
