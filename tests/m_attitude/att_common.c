@@ -88,3 +88,21 @@ void att_rodrigues(double a, const double *k, double *R) {
       R[3 * i + j] = (i == j) + s * K[3 * i + j] + c * kk;
     }
 }
+
+void att_q_to_R(const double *q, double *R) {
+  double a = q[0], b = q[1], c = q[2], d = q[3], n = a * a + b * b + c * c + d * d;
+  double r[9] = {a * a + b * b - c * c - d * d, 2 * (b * c - a * d), 2 * (b * d + a * c),
+                 2 * (b * c + a * d), a * a - b * b + c * c - d * d, 2 * (c * d - a * b),
+                 2 * (b * d - a * c), 2 * (c * d + a * b), a * a - b * b - c * c + d * d};
+  for (int i = 0; i < 9; i++) R[i] = r[i] / n;
+}
+
+void att_q_rpy(double roll, double pitch, double yaw, double *q) {
+  static const double ex[3] = {1, 0, 0}, ey[3] = {0, 1, 0}, ez[3] = {0, 0, 1};
+  double qx[4], qy[4], qz[4], t[4];
+  att_q_axis(roll, ex, qx);
+  att_q_axis(pitch, ey, qy);
+  att_q_axis(yaw, ez, qz);
+  att_q_mul(qz, qy, t);
+  att_q_mul(t, qx, q);
+}

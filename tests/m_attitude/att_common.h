@@ -37,4 +37,10 @@ void att_q_mul(const double *p, const double *q, double *r);
  *  ((6.134); independent of any quaternion code). */
 void att_rodrigues(double a, const double *k, double *R);
 
+/** Rotation matrix of a quaternion, R = (eta^2 - eps.eps) I + 2 eps eps^T + 2 eta eps^x divided by
+ *  q.q ((6.190) written out for the test; row-major). */
+void att_q_to_R(const double *q, double *R);
+/** q = qz(yaw) (x) qy(pitch) (x) qx(roll): R(q) = Rz Ry Rx (the ZYX angles, §1.4). */
+void att_q_rpy(double roll, double pitch, double yaw, double *q);
+
 #endif

@@ -1,0 +1,164 @@
+/* satellite_gg.c - seed §8.9.4-8.9.5 (catalogue models-ch6-13.md §3.3). */
+#include "attitude/satellite_gg.h"
+
+#include "model_util.h"
+
+#if HK_SCALAR == HK_SCALAR_FIXED
+#define W0_MIN 0.01 /* the derivatives scale with w0 (header) */
+#define W0_NOM 0.05
+#else
+#define W0_MIN 1e-6
+#define W0_NOM 0.0011 /* LEO at R_c = 7578 km (L12962) */
+#endif
+
+static const hk_var xs[] = {
+    {"q0", "1", -1.5, 1.5, 1, 1, HK_X_OTHER},    {"q1", "1", -1.5, 1.5, 0, 1, HK_X_OTHER},
+    {"q2", "1", -1.5, 1.5, 0, 1, HK_X_OTHER},    {"q3", "1", -1.5, 1.5, 0, 1, HK_X_OTHER},
+    {"W1", "rad/s", -1000, 1000, 0, 1, HK_X_OTHER}, {"W2", "rad/s", -1000, 1000, -1, 1, HK_X_OTHER},
+    {"W3", "rad/s", -1000, 1000, 0, 1, HK_X_OTHER},
+};
+static const hk_var us[] = {
+    {"tau1", "N m", -1e4, 1e4, 0, 1, HK_X_OTHER},
+    {"tau2", "N m", -1e4, 1e4, 0, 1, HK_X_OTHER},
+    {"tau3", "N m", -1e4, 1e4, 0, 1, HK_X_OTHER},
+};
+static const hk_var ys[] = {
+    {"q0", "1", -1.5, 1.5, 1, 1, HK_X_OTHER},          {"q1", "1", -1.5, 1.5, 0, 1, HK_X_OTHER},
+    {"q2", "1", -1.5, 1.5, 0, 1, HK_X_OTHER},          {"q3", "1", -1.5, 1.5, 0, 1, HK_X_OTHER},
+    {"w1", "rad/s", -1000, 1000, 0, 1, HK_X_OTHER},   {"w2", "rad/s", -1000, 1000, 0, 1, HK_X_OTHER},
+    {"w3", "rad/s", -1000, 1000, 0, 1, HK_X_OTHER},   {"roll", "rad", -0.5, 0.5, 0, HK_TURN, HK_X_OTHER},
+    {"pitch", "rad", -0.25, 0.25, 0, HK_TURN, HK_X_OTHER}, {"yaw", "rad", -0.5, 0.5, 0, HK_TURN, HK_X_OTHER},
+};
+static const hk_var ps[] = {
+    {"Jx", "kg m^2", 1e-6, 1e6, 10, 1, HK_X_OTHER},    {"Jy", "kg m^2", 1e-6, 1e6, 12, 1, HK_X_OTHER},
+    {"Jz", "kg m^2", 1e-6, 1e6, 8, 1, HK_X_OTHER},     {"J12", "kg m^2", -1e6, 1e6, 0, 1, HK_X_OTHER},
+    {"J13", "kg m^2", -1e6, 1e6, 0, 1, HK_X_OTHER},    {"J23", "kg m^2", -1e6, 1e6, 0, 1, HK_X_OTHER},
+    {"w0", "rad/s", W0_MIN, 10, W0_NOM, 1, HK_X_OTHER}, {"norm", "1", 0, 2, 1, 1, HK_X_OTHER},
+    {"lambda", "1/s", 0, 1e4, 100, 1, HK_X_OTHER},
+};
+
+static hk_status init(void *inst, const double *p, hk_msg *msg) {
+  hk_satellite_gg *m = inst;
+  hk_status st = hk_rb_inertia_init(&m->in, p, p[6], msg);
+  if (st == HK_OK) st = hk_rb_norm_init(&m->norm, p[7], p[8], msg);
+  if (st == HK_OK) st = hk_coef_check(&m->w0, p[6], "w0", msg);
+  if (st == HK_OK) st = hk_coef_check(&m->w0_3, 3 * p[6], "3 w0", msg);
+  m->w0d = p[6];
+  return st;
+}
+
+static void outputs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *y) {
+  hk_satellite_gg_y(inst, x, d, u, y);
+}
+
+static void derivs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *dx) {
+  hk_satellite_gg_dx(inst, x, d, u, dx);
+}
+
+static void partials(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *fx,
+                     hk_real *fu, hk_real *yx, hk_real *yu) {
+  static const hk_real e2[3] = {HK_RINIT(0), HK_RINIT(1), HK_RINIT(0)};
+  static const hk_real e3[3] = {HK_RINIT(0), HK_RINIT(0), HK_RINIT(1)};
+  const hk_satellite_gg *m = inst;
+  enum { NX = 7, NU = 3, NY = 10 };
+  (void)d, (void)u;
+  for (int i = 0; i < NX * NX; i++) fx[i] = HK_R(0);
+  for (int i = 0; i < NX * NU; i++) fu[i] = HK_R(0);
+  for (int i = 0; i < NY * NX; i++) yx[i] = HK_R(0);
+  for (int i = 0; i < NY * NU; i++) yu[i] = HK_R(0);
+  hk_real wcb[3], Q[12], P2[12], P3[12], G[9], g[3];
+  hk_satellite_gg_wcb(m, x, wcb);
+  /* q rows: K(w_cb) + Q(q) w0 dc2/dq; d/dW = w0 Q(q) */
+  hk_rb_qkin_dq(&m->norm, x, wcb, fx, NX);
+  hk_rb_qkin_dw(x, Q, 3);
+  hk_rb_qrot_t_dq(x, e2, P2);
+  for (int i = 0; i < 4; i++) {
+    for (int j = 0; j < 4; j++) {
+      hk_real s = hk_madd(hk_madd(hk_mul(Q[3 * i], P2[j]), Q[3 * i + 1], P2[4 + j]), Q[3 * i + 2], P2[8 + j]);
+      fx[NX * i + j] = hk_madd(fx[NX * i + j], m->w0, s);
+    }
+    for (int j = 0; j < 3; j++) fx[NX * i + 4 + j] = hk_mul(m->w0, Q[3 * i + j]);
+  }
+  /* W rows: w0 G; 3 w0 A (c3^x Jn - (Jn c3)^x) dc3/dq; A/(J_max w0) */
+  hk_rb_gyro(&m->in, x + 4, g, G, 3);
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 3; j++) fx[NX * (4 + i) + 4 + j] = hk_mul(m->w0, G[3 * i + j]);
+  hk_real c3[3], jc3[3], B[9], AB[9];
+  hk_rb_qrot(x, -1, e3, c3);
+  hk_rb_mv(m->in.jn, c3, jc3);
+  for (int i = 0; i < 3; i++) {
+    int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
+    for (int j = 0; j < 3; j++) {
+      /* (c^x Jn)_ij = c_i1 Jn_i2,j - c_i2 Jn_i1,j; (Jn c)^x_ij as in rb_util */
+      hk_real cj = hk_msub(hk_mul(c3[i1], m->in.jn[3 * i2 + j]), c3[i2], m->in.jn[3 * i1 + j]);
+      hk_real jx = i == j ? HK_R(0) : ((j == i1) ? hk_neg(jc3[i2]) : jc3[i1]);
+      B[3 * i + j] = hk_sub(cj, jx);
+    }
+  }
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 3; j++)
+      AB[3 * i + j] =
+          hk_madd(hk_madd(hk_mul(m->in.a[3 * i], B[j]), m->in.a[3 * i + 1], B[3 + j]), m->in.a[3 * i + 2], B[6 + j]);
+  hk_rb_qrot_t_dq(x, e3, P3);
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 4; j++) {
+      hk_real s = hk_madd(hk_madd(hk_mul(AB[3 * i], P3[j]), AB[3 * i + 1], P3[4 + j]), AB[3 * i + 2], P3[8 + j]);
+      fx[NX * (4 + i) + j] = hk_mul(m->w0_3, s);
+    }
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 3; j++) fu[NU * (4 + i) + j] = hk_rb_gain_mul(m->in.kt, m->in.a[3 * i + j]);
+  for (int i = 0; i < 4; i++) yx[NX * i + i] = HK_R(1);
+  for (int i = 0; i < 3; i++) yx[NX * (4 + i) + 4 + i] = m->w0;
+  hk_real y3[3];
+  hk_rb_rpy(x, y3, yx + 7 * NX, NX);
+}
+
+static void project(const void *inst, hk_real *x) {
+  const hk_satellite_gg *m = inst;
+  hk_rb_project(&m->norm, x);
+}
+
+/* c_k = R(q)^T e_k in double: row k of R(q) (diagnostics) */
+static void rows_d(const hk_real *x, double *c2, double *c3) {
+  double a = hk_to_double(x[0]), b = hk_to_double(x[1]), c = hk_to_double(x[2]), d = hk_to_double(x[3]);
+  c2[0] = 2 * (b * c + a * d), c2[1] = a * a - b * b + c * c - d * d, c2[2] = 2 * (c * d - a * b);
+  c3[0] = 2 * (b * d - a * c), c3[1] = 2 * (c * d + a * b), c3[2] = a * a - b * b - c * c + d * d;
+}
+
+static double quad(const double *j, const double *v) {
+  double e = 0;
+  for (int i = 0; i < 3; i++)
+    for (int k = 0; k < 3; k++) e += v[i] * j[3 * i + k] * v[k];
+  return e;
+}
+
+static double energy(const void *inst, const hk_real *x, const int32_t *d) {
+  const hk_satellite_gg *m = inst;
+  (void)d;
+  double c2[3], c3[3], wcb[3], w0 = m->w0d;
+  rows_d(x, c2, c3);
+  for (int i = 0; i < 3; i++) wcb[i] = w0 * (hk_to_double(x[4 + i]) + c2[i]);
+  return 0.5 * quad(m->in.j, wcb) + 1.5 * w0 * w0 * quad(m->in.j, c3) - 0.5 * w0 * w0 * quad(m->in.j, c2);
+}
+
+static double xscale(const void *inst, int i) {
+  const hk_satellite_gg *m = inst;
+  return i >= 4 ? m->w0d : 1.0;
+}
+
+const hk_model_class hk_satellite_gg_class = {
+    .name = "satellite_gg",
+    .section = "§8.9.4-8.9.5 (ch6-13 §3.3)",
+    .header = "attitude/satellite_gg.h",
+    .cname = "satellite_gg",
+    .nx = 7, .nu = 3, .ny = 10, .np = 9, .nd = 0,
+    .x = xs, .u = us, .y = ys, .p = ps,
+    .size = sizeof(hk_satellite_gg),
+    .init = init,
+    .outputs = outputs,
+    .derivs = derivs,
+    .partials = partials,
+    .project = project,
+    .energy = energy,
+    .xscale = xscale,
+};
