@@ -42,7 +42,7 @@
  * Refused: a_3 = 0 (link 2 without inertia about joint 2: M singular) and a conditioning
  * det_min/(a_1 a_3) below 1e-8 (1/200 in the fixed build, whose 2x2 inverse must resolve det M),
  * det_min = a_3 (a_1 - a_3) - a_2^2, naming m_2, L_c2, I_2z, I_1z; coefficients that do not fit.
- * Recommended: RK4 at h = 1 ms (hanging frequencies 5.0 and 14.7 rad/s at nominal; the light distal
+ * Recommended: RK4 at h = 1 ms (hanging frequencies 5.22 and 12.7 rad/s at nominal; the light distal
  * link is the fast one), Heun for energy checks; one wrap per step covers |q'| < pi/h rad/s.
  */
 #ifndef HK_TWO_LINK_H

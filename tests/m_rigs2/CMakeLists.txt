@@ -1,0 +1,11 @@
+# laboratory rigs, part 2 (seed ch. 7-8, catalogue models-ch6-13.md §3.4, §3.7-§3.9): ball_beam,
+# two_link and two_link_rne (the hand-stepping and energy helpers are shared with tests/m_backlash)
+set(BL_MT ${CMAKE_CURRENT_SOURCE_DIR}/../m_backlash/bl_mt.c)
+hk_add_test(m_rig2_ball_beam SOURCES test_ball_beam.c ${BL_MT} BUILDS double float fixed)
+hk_add_test(m_rig2_two_link SOURCES test_two_link.c ${BL_MT} BUILDS double float fixed)
+hk_add_eigen_test(m_rig2_eig SOURCES test_rig2_eig.cpp)
+foreach(t m_rig2_ball_beam m_rig2_two_link m_rig2_eig)
+  if(TARGET ${t})
+    target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../m_backlash)
+  endif()
+endforeach()
