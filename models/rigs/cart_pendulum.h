@@ -32,7 +32,8 @@
  * motor the poles are 0 and the roots of the quartic in tests/m_rigs/test_rig_eig.cpp.
  * Hazards: the armature mode -1/T_a (-14.4e3 1/s nominal) is stiff: explicit RK4 needs h <
  * 2.78 T_a; use rosenbrock2 (L-stable, analytic partials) at h <= 1 ms, or RK4 at h <= T_a.
- * The upright is unstable (nominal pole 5.8 1/s): open-loop runs diverge between builds.
+ * The upright is unstable (nominal pole 5.63 1/s with the motor, 6.01 free): open-loop runs from
+ * near the upright diverge between builds.
  */
 #ifndef HK_CART_PENDULUM_H
 #define HK_CART_PENDULUM_H
