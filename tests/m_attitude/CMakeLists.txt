@@ -6,3 +6,6 @@ target_include_directories(att_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMOCK
 foreach(t rigid_body satellite)
   hk_add_test(m_att_${t} SOURCES test_att_${t}.c BUILDS double float fixed LIBS att_common)
 endforeach()
+
+# satellite_gg linearised about the gravity-gradient equilibrium (Eigen, host double)
+hk_add_eigen_test(m_att_satellite_eig SOURCES test_att_satellite_eig.cpp)
