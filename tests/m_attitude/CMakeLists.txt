@@ -3,7 +3,7 @@ add_library(att_common STATIC att_common.c)
 target_link_libraries(att_common PUBLIC hk_testutil hk_models hk_kernel hk_options)
 target_include_directories(att_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMOCKA_INCLUDE_DIRS})
 
-foreach(t rigid_body satellite)
+foreach(t rigid_body satellite rigid_body6)
   hk_add_test(m_att_${t} SOURCES test_att_${t}.c BUILDS double float fixed LIBS att_common)
 endforeach()
 
