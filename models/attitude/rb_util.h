@@ -16,6 +16,9 @@
  * precision (rb_gain). Products of inertia are the off-diagonal entries of J itself
  * (J = [[Jx, J12, J13], [J12, Jy, J23], [J13, J23, Jz]]).
  *
+ * Vectors, matrix-vector products, the kinematics and the normalisation are kernel/hk_rot.h's; R(q) v
+ * is written here in the homogeneous form the partials need (hk_quat_rotate uses (6.166), which
+ * agrees on the unit sphere only).
  * Allocation-free, bounded loops; helpers used at init take doubles, the rest hk_real.
  */
 #ifndef HK_RB_UTIL_H
@@ -24,6 +27,7 @@
 #include "hk_math.h"
 #include "hk_model.h"
 #include "hk_real.h"
+#include "hk_rot.h"
 #include "model_util.h"
 
 /** Norm strategies for the quaternion (parameter `norm`). */
@@ -124,18 +128,6 @@ static inline hk_status hk_rb_norm_init(hk_rb_norm *n, double norm, double lambd
 
 /* ---- vectors and quaternions -------------------------------------------------------------- */
 
-/** o = a x b (o may not alias a or b). */
-static inline void hk_rb_cross(const hk_real *a, const hk_real *b, hk_real *o) {
-  o[0] = hk_msub(hk_mul(a[1], b[2]), a[2], b[1]);
-  o[1] = hk_msub(hk_mul(a[2], b[0]), a[0], b[2]);
-  o[2] = hk_msub(hk_mul(a[0], b[1]), a[1], b[0]);
-}
-
-/** o = M v, M row-major 3x3. */
-static inline void hk_rb_mv(const hk_real *m, const hk_real *v, hk_real *o) {
-  for (int i = 0; i < 3; i++) o[i] = hk_madd(hk_madd(hk_mul(m[3 * i], v[0]), m[3 * i + 1], v[1]), m[3 * i + 2], v[2]);
-}
-
 /** o = R(q) v (sgn = +1) or R(q)^T v (sgn = -1), homogeneous form (file comment). */
 static inline void hk_rb_qrot(const hk_real *q, int sgn, const hk_real *v, hk_real *o) {
   const hk_real *e = q + 1;
@@ -143,7 +135,7 @@ static inline void hk_rb_qrot(const hk_real *q, int sgn, const hk_real *v, hk_re
   hk_real c = hk_msub(hk_mul(q[0], q[0]), HK_R(1), ee);
   hk_real ev2 = hk_muli(hk_madd(hk_madd(hk_mul(e[0], v[0]), e[1], v[1]), e[2], v[2]), 2);
   hk_real ex[3];
-  hk_rb_cross(e, v, ex);
+  hk_vec3_cross(e, v, ex);
   hk_real eta2 = hk_muli(q[0], sgn > 0 ? 2 : -2);
   for (int i = 0; i < 3; i++) o[i] = hk_madd(hk_madd(hk_mul(c, v[i]), ev2, e[i]), eta2, ex[i]);
 }
@@ -152,7 +144,7 @@ static inline void hk_rb_qrot(const hk_real *q, int sgn, const hk_real *v, hk_re
 static inline void hk_rb_qrot_t_dq(const hk_real *q, const hk_real *v, hk_real *P) {
   const hk_real *e = q + 1;
   hk_real ex[3], ev = hk_madd(hk_madd(hk_mul(e[0], v[0]), e[1], v[1]), e[2], v[2]);
-  hk_rb_cross(e, v, ex);
+  hk_vec3_cross(e, v, ex);
   hk_real eta2 = hk_muli(q[0], 2);
   for (int i = 0; i < 3; i++) {
     P[4 * i] = hk_muli(hk_msub(hk_mul(q[0], v[i]), HK_R(1), ex[i]), 2);
@@ -164,15 +156,6 @@ static inline void hk_rb_qrot_t_dq(const hk_real *q, const hk_real *v, hk_real *
       P[4 * i + 1 + j] = hk_madd(hk_muli(t, 2), eta2, vx);
     }
   }
-}
-
-/** dq = 1/2 q (x) (0, w) (6.329)-(6.330): eta' = -eps.w/2, eps' = (eta w + eps x w)/2. */
-static inline void hk_rb_qkin(const hk_real *q, const hk_real *w, hk_real *dq) {
-  hk_real ex[3];
-  hk_rb_cross(q + 1, w, ex);
-  hk_real h = HK_R(0.5);
-  dq[0] = hk_neg(hk_mul(h, hk_madd(hk_madd(hk_mul(q[1], w[0]), q[2], w[1]), q[3], w[2])));
-  for (int i = 0; i < 3; i++) dq[1 + i] = hk_mul(h, hk_madd(ex[i], q[0], w[i]));
 }
 
 /** Adds the normalising feedback (lambda/2)(1 - q.q) q to dq when the strategy is feedback. */
@@ -222,19 +205,16 @@ static inline void hk_rb_qkin_dw(const hk_real *q, hk_real *Q, int ld) {
 /** Projection q := q/|q| ((6.338)) when the strategy is projection. */
 static inline void hk_rb_project(const hk_rb_norm *n, hk_real *q) {
   if (n->mode != HK_RB_NORM_PROJECT) return;
-  hk_real qq = hk_madd(hk_madd(hk_madd(hk_mul(q[0], q[0]), q[1], q[1]), q[2], q[2]), q[3], q[3]);
-  hk_real r = hk_sqrt(qq);
-  if (!hk_gt(r, HK_R(0))) return;
-  for (int i = 0; i < 4; i++) q[i] = hk_div(q[i], r);
+  hk_quat_normalize(q);
 }
 
 /** Gyroscopic term g = A (Jn w x w) (the -w x J w of (7.103), scaled), and its partial
  *  G = dg/dw = A (h^x - w^x Jn), h = Jn w, when G is not NULL (3x3, stride ld). */
 static inline void hk_rb_gyro(const hk_rb_inertia *ri, const hk_real *w, hk_real *g, hk_real *G, int ld) {
   hk_real h[3], c[3];
-  hk_rb_mv(ri->jn, w, h);
-  hk_rb_cross(h, w, c);
-  hk_rb_mv(ri->a, c, g);
+  hk_mat3_vec(ri->jn, w, h);
+  hk_vec3_cross(h, w, c);
+  hk_mat3_vec(ri->a, c, g);
   if (!G) return;
   hk_real B[9];
   for (int i = 0; i < 3; i++)

@@ -50,12 +50,12 @@ static inline void hk_rigid_body_dx(const hk_rigid_body *p, const hk_real *x, co
                                     hk_real *dx) {
   (void)d;
   hk_real g[3], ut[3], at[3];
-  hk_rb_qkin(x, x + 4, dx);
+  hk_quat_kin(x, x + 4, dx);
   hk_rb_norm_fb(&p->norm, x, dx);
   hk_rb_gyro(&p->in, x + 4, g, NULL, 0);
   /* A (Jn w x w + tau/J_max): the torque term shares A with the gyroscopic one */
   for (int i = 0; i < 3; i++) ut[i] = hk_rb_gain_mul(p->in.kt, u[i]);
-  hk_rb_mv(p->in.a, ut, at);
+  hk_mat3_vec(p->in.a, ut, at);
   for (int i = 0; i < 3; i++) dx[4 + i] = hk_add(g[i], at[i]);
 }
 

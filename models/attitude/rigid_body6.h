@@ -57,11 +57,11 @@ static inline void hk_rigid_body6_dx(const hk_rigid_body6 *p, const hk_real *x, 
   for (int i = 0; i < 3; i++) a[i] = hk_rb_gain_mul(p->kf, u[i]);
   hk_rb_qrot(x + 6, 1, a, ra);
   dx[3] = ra[0], dx[4] = ra[1], dx[5] = hk_sub(ra[2], p->g);
-  hk_rb_qkin(x + 6, x + 10, dx + 6);
+  hk_quat_kin(x + 6, x + 10, dx + 6);
   hk_rb_norm_fb(&p->norm, x + 6, dx + 6);
   hk_rb_gyro(&p->in, x + 10, g, NULL, 0);
   for (int i = 0; i < 3; i++) ut[i] = hk_rb_gain_mul(p->in.kt, u[3 + i]);
-  hk_rb_mv(p->in.a, ut, at);
+  hk_mat3_vec(p->in.a, ut, at);
   for (int i = 0; i < 3; i++) dx[10 + i] = hk_add(g[i], at[i]);
 }
 

@@ -85,7 +85,7 @@ static void partials(const void *inst, const hk_real *x, const int32_t *d, const
     for (int j = 0; j < 3; j++) fx[NX * (4 + i) + 4 + j] = hk_mul(m->w0, G[3 * i + j]);
   hk_real c3[3], jc3[3], B[9], AB[9];
   hk_rb_qrot(x, -1, e3, c3);
-  hk_rb_mv(m->in.jn, c3, jc3);
+  hk_mat3_vec(m->in.jn, c3, jc3);
   for (int i = 0; i < 3; i++) {
     int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
     for (int j = 0; j < 3; j++) {

@@ -73,15 +73,15 @@ static inline void hk_satellite_gg_dx(const hk_satellite_gg *p, const hk_real *x
   (void)d;
   hk_real wcb[3], g[3], c3[3], jc3[3], gg[3], s[3], as[3];
   hk_satellite_gg_wcb(p, x, wcb);
-  hk_rb_qkin(x, wcb, dx);
+  hk_quat_kin(x, wcb, dx);
   hk_rb_norm_fb(&p->norm, x, dx);
   hk_rb_gyro(&p->in, x + 4, g, NULL, 0);
   hk_rb_qrot(x, -1, e3, c3);
-  hk_rb_mv(p->in.jn, c3, jc3);
-  hk_rb_cross(c3, jc3, gg);
+  hk_mat3_vec(p->in.jn, c3, jc3);
+  hk_vec3_cross(c3, jc3, gg);
   /* A (3 w0 c3 x Jn c3 + tau/(J_max w0)) + w0 A (Jn W x W) */
   for (int i = 0; i < 3; i++) s[i] = hk_madd(hk_rb_gain_mul(p->in.kt, u[i]), p->w0_3, gg[i]);
-  hk_rb_mv(p->in.a, s, as);
+  hk_mat3_vec(p->in.a, s, as);
   for (int i = 0; i < 3; i++) dx[4 + i] = hk_madd(as[i], p->w0, g[i]);
 }
 
