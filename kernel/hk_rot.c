@@ -371,3 +371,28 @@ void hk_quat_cayley_step_c(hk_real q[4], const hk_real w[3], hk_coef h) {
   hk_quat_cayley_step(q, w, h);
 #endif
 }
+
+void hk_cayley_coef_init(hk_cayley_coef *c, double h) {
+  c->h = hk_from_double(h);
+  c->hc = hk_coef_of(h);
+  c->hh16 = hk_coef_of(-16.0 * h * h);
+}
+
+void hk_quat_cayley_step_acc(hk_acc q[4], const hk_real w[3], const hk_cayley_coef *c) {
+#if HK_SCALAR == HK_SCALAR_FIXED
+  /* q+ is proportional to (1 - |c|^2) q + (h/2) q (x) (0, w) = q - 16 h^2 |w/16|^2 q + h q',
+   * c = h w/4 (hk_quat_cayley_step); w/16 keeps |w/16|^2 in range for |w| <= 1e3 */
+  hk_real x[4], dq[4], ws[3];
+  for (int i = 0; i < 4; i++) x[i] = hk_acc_real(q[i]);
+  for (int i = 0; i < 3; i++) ws[i] = hk_mul(w[i], HK_R(1.0 / 16.0));
+  hk_real ww = sumsq(ws, 3);
+  hk_quat_kin(x, w, dq);
+  for (int i = 0; i < 4; i++) q[i] = hk_acc_madd(hk_acc_madd(q[i], c->hc, dq[i]), c->hh16, hk_mul(ww, x[i]));
+  /* radial Newton step for 1/|q| in Q31.32: the direction keeps the accumulator's bits */
+  for (int i = 0; i < 4; i++) x[i] = hk_acc_real(q[i]);
+  hk_real k = hk_mul(hk_sub(HK_R(3), sumsq(x, 4)), HK_R(0.5));
+  for (int i = 0; i < 4; i++) q[i] = (hk_acc){hk__acc_sat(hk__rsh(q[i].v * k.v, HK_FIX_FRAC))};
+#else
+  hk_quat_cayley_step(q, w, c->h);
+#endif
+}

@@ -145,4 +145,20 @@ void hk_quat_cayley_step(hk_real q[4], const hk_real w[3], hk_real h);
  *  h|w| <= 0.1; the floating builds do exactly hk_quat_cayley_step. */
 void hk_quat_cayley_step_c(hk_real q[4], const hk_real w[3], hk_coef h);
 
+/** Step coefficients of hk_quat_cayley_step_acc (set once with hk_cayley_coef_init). */
+typedef struct hk_cayley_coef {
+  hk_real h;    /**< the step as hk_real (floating builds) */
+  hk_coef hc;   /**< h as a step-scaled coefficient */
+  hk_coef hh16; /**< -16 h^2, for the (1 - |c|^2) factor with w/16 (fixed: h < 0.25 s) */
+} hk_cayley_coef;
+/** Coefficients for the step h [s] (init time: double arithmetic). */
+void hk_cayley_coef_init(hk_cayley_coef *c, double h);
+/** The Cayley step on a quaternion held in state accumulators (hk_acc: Q31.32 in fixed point,
+ *  the scalar itself in floating point), for a model that advances its state in its update and
+ *  keeps the low bits itself: fixed point forms (1 - |c|^2) q + h q' in Q31.32 (the Cayley
+ *  direction to O(|c|^4)), then scales it radially by the Newton factor (3 - q^T q)/2, so the
+ *  rounding to Q15.16 never enters the direction; |w| <= 1e3 rad/s. Floating builds:
+ *  hk_quat_cayley_step with c->h. */
+void hk_quat_cayley_step_acc(hk_acc q[4], const hk_real w[3], const hk_cayley_coef *c);
+
 #endif

@@ -28,6 +28,8 @@ static const hk_var ps[] = {
     {"lambda", "1/s", 0, 1e4, 100, 1, HK_X_OTHER},
 };
 
+static const char *const dn[] = {"eta_lo", "eps1_lo", "eps2_lo", "eps3_lo"};
+
 static hk_status init(void *inst, const double *p, hk_msg *msg) {
   hk_quat_kin_m *m = inst;
   if (p[0] != 0 && p[0] != 1 && p[0] != 2) {
@@ -35,19 +37,41 @@ static hk_status init(void *inst, const double *p, hk_msg *msg) {
     return HK_EINVAL;
   }
   m->norm = (int)p[0];
-  m->h = hk_coef_of(0);
+  hk_cayley_coef_init(&m->cay, 0);
   return hk_coef_check(&m->lam_2, 0.5 * p[1], "lambda/2", msg);
 }
 
 static hk_status set_step(void *inst, double h, hk_msg *msg) {
   hk_quat_kin_m *m = inst;
-  if (m->norm == HK_QUAT_KIN_CAYLEY && !(h < HK_COEF_LIMIT)) {
+  /* the Cayley coefficients h and 16 h^2 are step-scaled (|value| < 1 in fixed point) */
+  if (m->norm == HK_QUAT_KIN_CAYLEY && !(16 * h * h < HK_COEF_LIMIT)) {
     hk_msgf(msg, "norm = 0 (Cayley): step h = %g s does not fit the %s build (h < %g s)", h, HK_SCALAR_NAME,
-            HK_COEF_LIMIT);
+            0.25 * hk_dsqrt(HK_COEF_LIMIT));
     return HK_EINVAL;
   }
-  m->h = hk_coef_of(h);
+  hk_cayley_coef_init(&m->cay, h);
   return HK_OK;
+}
+
+/* the quaternion with its low bits: Q31.32 from the Q15.16 state and the remainder in d (fixed
+ * point; the floating builds keep everything in x and d stays 0) */
+static hk_acc join(hk_real x, int32_t lo) {
+#if HK_SCALAR == HK_SCALAR_FIXED
+  return hk_acc_add(hk_acc_of(x), (hk_acc){lo});
+#else
+  (void)lo;
+  return x;
+#endif
+}
+
+static hk_real split(hk_acc a, int32_t *lo) {
+  hk_real x = hk_acc_real(a);
+#if HK_SCALAR == HK_SCALAR_FIXED
+  *lo = (int32_t)(a.v - hk_acc_of(x).v);
+#else
+  *lo = 0;
+#endif
+  return x;
 }
 
 static void outputs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *y) {
@@ -60,8 +84,11 @@ static void derivs(const void *inst, const hk_real *x, const int32_t *d, const h
 
 static void update(const void *inst, hk_real *x, int32_t *d, const hk_real *u) {
   const hk_quat_kin_m *m = inst;
-  (void)d;
-  if (m->norm == HK_QUAT_KIN_CAYLEY) hk_quat_cayley_step_c(x, u, m->h);
+  if (m->norm != HK_QUAT_KIN_CAYLEY) return;
+  hk_acc a[4];
+  for (int i = 0; i < 4; i++) a[i] = join(x[i], d[i]);
+  hk_quat_cayley_step_acc(a, u, &m->cay);
+  for (int i = 0; i < 4; i++) x[i] = split(a[i], &d[i]);
 }
 
 static void project(const void *inst, hk_real *x) {
@@ -139,8 +166,8 @@ const hk_model_class hk_quat_kin_class = {
     .section = "§6.9.5-6.9.6, §14.9 (catalogue ch6-13 §2.3-2.4, 2.7)",
     .header = "attitude/quat_kin.h",
     .cname = NULL,
-    .nx = 4, .nu = 3, .ny = 7, .np = 2, .nd = 0,
-    .x = xs, .u = us, .y = ys, .p = ps,
+    .nx = 4, .nu = 3, .ny = 7, .np = 2, .nd = 4,
+    .x = xs, .u = us, .y = ys, .p = ps, .d_names = dn,
     .size = sizeof(hk_quat_kin_m),
     .init = init,
     .outputs = outputs,

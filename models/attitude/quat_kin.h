@@ -10,8 +10,13 @@
  *     |q| is kept to round-off without projection or iteration, whatever method the system runs.
  *     The step is the model's update (after each accepted step, with the input of that step and
  *     the system step given by set_step); derivs are zero, so the integrator leaves q alone.
- *     Double: nothing else; float and fixed renormalise after the step (their round-off per step
- *     would otherwise random-walk |q|). The attitude is second order in h for a w that varies
+ *     Double: nothing else; float renormalises after the step (its round-off per step would
+ *     otherwise random-walk |q|). Fixed point: the update cannot reach the kernel's Q31.32
+ *     accumulator, so it keeps the quaternion's low 16 bits itself in the discrete states
+ *     d = (eta_lo, eps1_lo, eps2_lo, eps3_lo) (0 in the floating builds) and steps in Q31.32
+ *     (hk_quat_cayley_step_acc), renormalising radially; without them the Q15.16 rounding of
+ *     every step would random-walk the attitude by ~1.5e-5 sqrt(steps). Fixed: h < 0.25 s.
+ *     The attitude is second order in h for a w that varies
  *     within the step (first order if w comes from a model whose output is a state updated in
  *     the same step: the update then sees w at the step's end - still exactly orthogonal).
  *   norm = 1, projection: q' by the system's method (RK4, ...) and q := q/|q| after every step
@@ -49,7 +54,7 @@
 typedef struct hk_quat_kin_m {
   int norm;      /* 0 Cayley, 1 projection, 2 feedback */
   hk_real lam_2; /* lambda/2 */
-  hk_coef h;     /* the system step, for the Cayley update */
+  hk_cayley_coef cay; /* the system step, for the Cayley update */
 } hk_quat_kin_m;
 
 /** The norm strategies. */
