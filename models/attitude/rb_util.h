@@ -57,6 +57,41 @@ typedef struct hk_rb_norm {
   hk_real half_lambda;
 } hk_rb_norm;
 
+/* ---- metadata entries the attitude models share (hk_var initialisers) ------------------------ */
+
+/** The quaternion q0..q3 [1] (states and outputs; guard |q_i| <= 1.5). */
+#define HK_RB_VARS_Q                                                                                 \
+  {"q0", "1", -1.5, 1.5, 1, 1, HK_X_OTHER}, {"q1", "1", -1.5, 1.5, 0, 1, HK_X_OTHER},                \
+      {"q2", "1", -1.5, 1.5, 0, 1, HK_X_OTHER}, {"q3", "1", -1.5, 1.5, 0, 1, HK_X_OTHER}
+/** Body rates w1..w3 [rad/s] (nominal 0, guard +-1000). */
+#define HK_RB_VARS_W                                                                                 \
+  {"w1", "rad/s", -1000, 1000, 0, 1, HK_X_OTHER}, {"w2", "rad/s", -1000, 1000, 0, 1, HK_X_OTHER},    \
+      {"w3", "rad/s", -1000, 1000, 0, 1, HK_X_OTHER}
+/** Body torques tau1..3 [N m]. */
+#define HK_RB_VARS_TAU                                                                               \
+  {"tau1", "N m", -1e4, 1e4, 0, 1, HK_X_OTHER}, {"tau2", "N m", -1e4, 1e4, 0, 1, HK_X_OTHER},        \
+      {"tau3", "N m", -1e4, 1e4, 0, 1, HK_X_OTHER}
+/** Roll, pitch, yaw outputs [rad, held in turns]. */
+#define HK_RB_VARS_RPY                                                                               \
+  {"roll", "rad", -0.5, 0.5, 0, HK_TURN, HK_X_OTHER}, {"pitch", "rad", -0.25, 0.25, 0, HK_TURN, HK_X_OTHER}, \
+      {"yaw", "rad", -0.5, 0.5, 0, HK_TURN, HK_X_OTHER}
+/** Inertia parameters Jx, Jy, Jz (nominals x, y, z) and the products J12, J13, J23 [kg m^2]. */
+#define HK_RB_PARS_J(x, y, z)                                                                        \
+  {"Jx", "kg m^2", 1e-6, 1e6, x, 1, HK_X_OTHER}, {"Jy", "kg m^2", 1e-6, 1e6, y, 1, HK_X_OTHER},      \
+      {"Jz", "kg m^2", 1e-6, 1e6, z, 1, HK_X_OTHER}, {"J12", "kg m^2", -1e6, 1e6, 0, 1, HK_X_OTHER}, \
+      {"J13", "kg m^2", -1e6, 1e6, 0, 1, HK_X_OTHER}, {"J23", "kg m^2", -1e6, 1e6, 0, 1, HK_X_OTHER}
+/** The norm strategy and the feedback gain lambda [1/s]. */
+#define HK_RB_PARS_NORM                                                                              \
+  {"norm", "1", 0, 2, 1, 1, HK_X_OTHER}, {"lambda", "1/s", 0, 1e4, 100, 1, HK_X_OTHER}
+
+/** Zero the four partial-derivative blocks before a model fills its nonzero entries. */
+static inline void hk_rb_zero_partials(hk_real *fx, hk_real *fu, hk_real *yx, hk_real *yu, int nx, int nu, int ny) {
+  for (int i = 0; i < nx * nx; i++) fx[i] = HK_R(0);
+  for (int i = 0; i < nx * nu; i++) fu[i] = HK_R(0);
+  for (int i = 0; i < ny * nx; i++) yx[i] = HK_R(0);
+  for (int i = 0; i < ny * nu; i++) yu[i] = HK_R(0);
+}
+
 /* ---- init ------------------------------------------------------------------------------- */
 
 /** Store v as m * 2^-k, m in [0.5, 1) when v < 0.5 (k <= 16); refuses what the build cannot hold. */

@@ -3,30 +3,10 @@
 
 #include "model_util.h"
 
-static const hk_var xs[] = {
-    {"q0", "1", -1.5, 1.5, 1, 1, HK_X_OTHER},        {"q1", "1", -1.5, 1.5, 0, 1, HK_X_OTHER},
-    {"q2", "1", -1.5, 1.5, 0, 1, HK_X_OTHER},        {"q3", "1", -1.5, 1.5, 0, 1, HK_X_OTHER},
-    {"w1", "rad/s", -1000, 1000, 0, 1, HK_X_OTHER}, {"w2", "rad/s", -1000, 1000, 0, 1, HK_X_OTHER},
-    {"w3", "rad/s", -1000, 1000, 0, 1, HK_X_OTHER},
-};
-static const hk_var us[] = {
-    {"tau1", "N m", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"tau2", "N m", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"tau3", "N m", -1e4, 1e4, 0, 1, HK_X_OTHER},
-};
-static const hk_var ys[] = {
-    {"q0", "1", -1.5, 1.5, 1, 1, HK_X_OTHER},          {"q1", "1", -1.5, 1.5, 0, 1, HK_X_OTHER},
-    {"q2", "1", -1.5, 1.5, 0, 1, HK_X_OTHER},          {"q3", "1", -1.5, 1.5, 0, 1, HK_X_OTHER},
-    {"w1", "rad/s", -1000, 1000, 0, 1, HK_X_OTHER},   {"w2", "rad/s", -1000, 1000, 0, 1, HK_X_OTHER},
-    {"w3", "rad/s", -1000, 1000, 0, 1, HK_X_OTHER},   {"roll", "rad", -0.5, 0.5, 0, HK_TURN, HK_X_OTHER},
-    {"pitch", "rad", -0.25, 0.25, 0, HK_TURN, HK_X_OTHER}, {"yaw", "rad", -0.5, 0.5, 0, HK_TURN, HK_X_OTHER},
-};
-static const hk_var ps[] = {
-    {"Jx", "kg m^2", 1e-6, 1e6, 1, 1, HK_X_OTHER},     {"Jy", "kg m^2", 1e-6, 1e6, 2, 1, HK_X_OTHER},
-    {"Jz", "kg m^2", 1e-6, 1e6, 3, 1, HK_X_OTHER},     {"J12", "kg m^2", -1e6, 1e6, 0, 1, HK_X_OTHER},
-    {"J13", "kg m^2", -1e6, 1e6, 0, 1, HK_X_OTHER},    {"J23", "kg m^2", -1e6, 1e6, 0, 1, HK_X_OTHER},
-    {"norm", "1", 0, 2, 1, 1, HK_X_OTHER},             {"lambda", "1/s", 0, 1e4, 100, 1, HK_X_OTHER},
-};
+static const hk_var xs[] = {HK_RB_VARS_Q, HK_RB_VARS_W};
+static const hk_var us[] = {HK_RB_VARS_TAU};
+static const hk_var ys[] = {HK_RB_VARS_Q, HK_RB_VARS_W, HK_RB_VARS_RPY};
+static const hk_var ps[] = {HK_RB_PARS_J(1, 2, 3), HK_RB_PARS_NORM};
 
 static hk_status init(void *inst, const double *p, hk_msg *msg) {
   hk_rigid_body *m = inst;
@@ -48,10 +28,7 @@ static void partials(const void *inst, const hk_real *x, const int32_t *d, const
   const hk_rigid_body *m = inst;
   enum { NX = 7, NU = 3, NY = 10 };
   (void)d, (void)u;
-  for (int i = 0; i < NX * NX; i++) fx[i] = HK_R(0);
-  for (int i = 0; i < NX * NU; i++) fu[i] = HK_R(0);
-  for (int i = 0; i < NY * NX; i++) yx[i] = HK_R(0);
-  for (int i = 0; i < NY * NU; i++) yu[i] = HK_R(0);
+  hk_rb_zero_partials(fx, fu, yx, yu, NX, NU, NY);
   hk_rb_qkin_dq(&m->norm, x, x + 4, fx, NX);
   hk_rb_qkin_dw(x, fx + 4, NX);
   hk_real g[3];

@@ -3,37 +3,34 @@
 
 #include "model_util.h"
 
-static const hk_var xs[] = {
-    {"p1", "m", -3e4, 3e4, 0, 1, HK_X_OTHER},       {"p2", "m", -3e4, 3e4, 0, 1, HK_X_OTHER},
-    {"p3", "m", -3e4, 3e4, 0, 1, HK_X_OTHER},       {"v1", "m/s", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"v2", "m/s", -1e4, 1e4, 0, 1, HK_X_OTHER},     {"v3", "m/s", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"q0", "1", -1.5, 1.5, 1, 1, HK_X_OTHER},       {"q1", "1", -1.5, 1.5, 0, 1, HK_X_OTHER},
-    {"q2", "1", -1.5, 1.5, 0, 1, HK_X_OTHER},       {"q3", "1", -1.5, 1.5, 0, 1, HK_X_OTHER},
-    {"w1", "rad/s", -1000, 1000, 0, 1, HK_X_OTHER}, {"w2", "rad/s", -1000, 1000, 0, 1, HK_X_OTHER},
-    {"w3", "rad/s", -1000, 1000, 0, 1, HK_X_OTHER},
-};
+#define P_VARS                                                                                       \
+  {"p1", "m", -3e4, 3e4, 0, 1, HK_X_OTHER}, {"p2", "m", -3e4, 3e4, 0, 1, HK_X_OTHER},                \
+      {"p3", "m", -3e4, 3e4, 0, 1, HK_X_OTHER}
+#define V_VARS                                                                                       \
+  {"v1", "m/s", -1e4, 1e4, 0, 1, HK_X_OTHER}, {"v2", "m/s", -1e4, 1e4, 0, 1, HK_X_OTHER},            \
+      {"v3", "m/s", -1e4, 1e4, 0, 1, HK_X_OTHER}
+
+static const hk_var xs[] = {P_VARS, V_VARS, HK_RB_VARS_Q, HK_RB_VARS_W};
 static const hk_var us[] = {
-    {"F1", "N", -1e4, 1e4, 0, 1, HK_X_OTHER},       {"F2", "N", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"F3", "N", -1e4, 1e4, 0, 1, HK_X_OTHER},       {"tau1", "N m", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"tau2", "N m", -1e4, 1e4, 0, 1, HK_X_OTHER},   {"tau3", "N m", -1e4, 1e4, 0, 1, HK_X_OTHER},
+    {"F1", "N", -1e4, 1e4, 0, 1, HK_X_OTHER},
+    {"F2", "N", -1e4, 1e4, 0, 1, HK_X_OTHER},
+    {"F3", "N", -1e4, 1e4, 0, 1, HK_X_OTHER},
+    HK_RB_VARS_TAU,
 };
 static const hk_var ys[] = {
-    {"w1", "rad/s", -1000, 1000, 0, 1, HK_X_OTHER}, {"w2", "rad/s", -1000, 1000, 0, 1, HK_X_OTHER},
-    {"w3", "rad/s", -1000, 1000, 0, 1, HK_X_OTHER}, {"f1", "m/s^2", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"f2", "m/s^2", -1e4, 1e4, 0, 1, HK_X_OTHER},   {"f3", "m/s^2", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"q0", "1", -1.5, 1.5, 1, 1, HK_X_OTHER},       {"q1", "1", -1.5, 1.5, 0, 1, HK_X_OTHER},
-    {"q2", "1", -1.5, 1.5, 0, 1, HK_X_OTHER},       {"q3", "1", -1.5, 1.5, 0, 1, HK_X_OTHER},
-    {"p1", "m", -3e4, 3e4, 0, 1, HK_X_OTHER},       {"p2", "m", -3e4, 3e4, 0, 1, HK_X_OTHER},
-    {"p3", "m", -3e4, 3e4, 0, 1, HK_X_OTHER},       {"v1", "m/s", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"v2", "m/s", -1e4, 1e4, 0, 1, HK_X_OTHER},     {"v3", "m/s", -1e4, 1e4, 0, 1, HK_X_OTHER},
+    HK_RB_VARS_W,
+    {"f1", "m/s^2", -1e4, 1e4, 0, 1, HK_X_OTHER},
+    {"f2", "m/s^2", -1e4, 1e4, 0, 1, HK_X_OTHER},
+    {"f3", "m/s^2", -1e4, 1e4, 0, 1, HK_X_OTHER},
+    HK_RB_VARS_Q,
+    P_VARS,
+    V_VARS,
 };
 static const hk_var ps[] = {
     {"m", "kg", 1e-6, 1e6, 1, 1, HK_X_OTHER},
-    {"Jx", "kg m^2", 1e-6, 1e6, 1, 1, HK_X_OTHER},     {"Jy", "kg m^2", 1e-6, 1e6, 2, 1, HK_X_OTHER},
-    {"Jz", "kg m^2", 1e-6, 1e6, 3, 1, HK_X_OTHER},     {"J12", "kg m^2", -1e6, 1e6, 0, 1, HK_X_OTHER},
-    {"J13", "kg m^2", -1e6, 1e6, 0, 1, HK_X_OTHER},    {"J23", "kg m^2", -1e6, 1e6, 0, 1, HK_X_OTHER},
-    {"g", "m/s^2", 0, 100, 9.81, 1, HK_X_OTHER},       {"norm", "1", 0, 2, 1, 1, HK_X_OTHER},
-    {"lambda", "1/s", 0, 1e4, 100, 1, HK_X_OTHER},
+    HK_RB_PARS_J(1, 2, 3),
+    {"g", "m/s^2", 0, 100, 9.81, 1, HK_X_OTHER},
+    HK_RB_PARS_NORM,
 };
 /* f1..f3 feed through from F1..F3 */
 static const uint32_t feed[] = {0, 0, 0, 1u << 0, 1u << 1, 1u << 2, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
@@ -61,10 +58,7 @@ static void partials(const void *inst, const hk_real *x, const int32_t *d, const
   const hk_rigid_body6 *m = inst;
   enum { NX = 13, NU = 6, NY = 16 };
   (void)d;
-  for (int i = 0; i < NX * NX; i++) fx[i] = HK_R(0);
-  for (int i = 0; i < NX * NU; i++) fu[i] = HK_R(0);
-  for (int i = 0; i < NY * NX; i++) yx[i] = HK_R(0);
-  for (int i = 0; i < NY * NU; i++) yu[i] = HK_R(0);
+  hk_rb_zero_partials(fx, fu, yx, yu, NX, NU, NY);
   for (int i = 0; i < 3; i++) fx[NX * i + 3 + i] = HK_R(1);
   /* d(R(q) a)/dq = dR(qbar)^T a/dqbar diag(1, -1, -1, -1); d(R(q) a)/dF = R(q)/m */
   const hk_real *q = x + 6;

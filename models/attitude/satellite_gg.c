@@ -11,30 +11,19 @@
 #define W0_NOM 0.0011 /* LEO at R_c = 7578 km (L12962) */
 #endif
 
+/* the rate states are per-unit of w0: W2 = -1 at the equilibrium */
 static const hk_var xs[] = {
-    {"q0", "1", -1.5, 1.5, 1, 1, HK_X_OTHER},    {"q1", "1", -1.5, 1.5, 0, 1, HK_X_OTHER},
-    {"q2", "1", -1.5, 1.5, 0, 1, HK_X_OTHER},    {"q3", "1", -1.5, 1.5, 0, 1, HK_X_OTHER},
-    {"W1", "rad/s", -1000, 1000, 0, 1, HK_X_OTHER}, {"W2", "rad/s", -1000, 1000, -1, 1, HK_X_OTHER},
+    HK_RB_VARS_Q,
+    {"W1", "rad/s", -1000, 1000, 0, 1, HK_X_OTHER},
+    {"W2", "rad/s", -1000, 1000, -1, 1, HK_X_OTHER},
     {"W3", "rad/s", -1000, 1000, 0, 1, HK_X_OTHER},
 };
-static const hk_var us[] = {
-    {"tau1", "N m", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"tau2", "N m", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"tau3", "N m", -1e4, 1e4, 0, 1, HK_X_OTHER},
-};
-static const hk_var ys[] = {
-    {"q0", "1", -1.5, 1.5, 1, 1, HK_X_OTHER},          {"q1", "1", -1.5, 1.5, 0, 1, HK_X_OTHER},
-    {"q2", "1", -1.5, 1.5, 0, 1, HK_X_OTHER},          {"q3", "1", -1.5, 1.5, 0, 1, HK_X_OTHER},
-    {"w1", "rad/s", -1000, 1000, 0, 1, HK_X_OTHER},   {"w2", "rad/s", -1000, 1000, 0, 1, HK_X_OTHER},
-    {"w3", "rad/s", -1000, 1000, 0, 1, HK_X_OTHER},   {"roll", "rad", -0.5, 0.5, 0, HK_TURN, HK_X_OTHER},
-    {"pitch", "rad", -0.25, 0.25, 0, HK_TURN, HK_X_OTHER}, {"yaw", "rad", -0.5, 0.5, 0, HK_TURN, HK_X_OTHER},
-};
+static const hk_var us[] = {HK_RB_VARS_TAU};
+static const hk_var ys[] = {HK_RB_VARS_Q, HK_RB_VARS_W, HK_RB_VARS_RPY};
 static const hk_var ps[] = {
-    {"Jx", "kg m^2", 1e-6, 1e6, 10, 1, HK_X_OTHER},    {"Jy", "kg m^2", 1e-6, 1e6, 12, 1, HK_X_OTHER},
-    {"Jz", "kg m^2", 1e-6, 1e6, 8, 1, HK_X_OTHER},     {"J12", "kg m^2", -1e6, 1e6, 0, 1, HK_X_OTHER},
-    {"J13", "kg m^2", -1e6, 1e6, 0, 1, HK_X_OTHER},    {"J23", "kg m^2", -1e6, 1e6, 0, 1, HK_X_OTHER},
-    {"w0", "rad/s", W0_MIN, 10, W0_NOM, 1, HK_X_OTHER}, {"norm", "1", 0, 2, 1, 1, HK_X_OTHER},
-    {"lambda", "1/s", 0, 1e4, 100, 1, HK_X_OTHER},
+    HK_RB_PARS_J(10, 12, 8),
+    {"w0", "rad/s", W0_MIN, 10, W0_NOM, 1, HK_X_OTHER},
+    HK_RB_PARS_NORM,
 };
 
 static hk_status init(void *inst, const double *p, hk_msg *msg) {
@@ -62,10 +51,7 @@ static void partials(const void *inst, const hk_real *x, const int32_t *d, const
   const hk_satellite_gg *m = inst;
   enum { NX = 7, NU = 3, NY = 10 };
   (void)d, (void)u;
-  for (int i = 0; i < NX * NX; i++) fx[i] = HK_R(0);
-  for (int i = 0; i < NX * NU; i++) fu[i] = HK_R(0);
-  for (int i = 0; i < NY * NX; i++) yx[i] = HK_R(0);
-  for (int i = 0; i < NY * NU; i++) yu[i] = HK_R(0);
+  hk_rb_zero_partials(fx, fu, yx, yu, NX, NU, NY);
   hk_real wcb[3], Q[12], P2[12], P3[12], G[9], g[3];
   hk_satellite_gg_wcb(m, x, wcb);
   /* q rows: K(w_cb) + Q(q) w0 dc2/dq; d/dW = w0 Q(q) */

@@ -67,6 +67,26 @@ void att_expect_order(const char *what, double r, double r2, double lo, double h
 #endif
 }
 
+void att_beyond_envelope(const hk_mt_scenario *sc, int qcol, int wcol, double wmax) {
+  static hk_mt_trace tr;
+  hk_mt_run(sc, &tr);
+  for (int k = 0; k < tr.n; k++) {
+    const double *q = &tr.v[k][qcol];
+    hk_assert_close(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3], 1, HK_TOL(1e-9, 1e-5, 1e-3));
+    for (int i = 0; i < 3; i++) assert_true(fabs(tr.v[k][wcol + i]) < wmax);
+  }
+#if HK_SCALAR == HK_SCALAR_FIXED
+  printf("%s beyond the envelope: %u saturations\n", sc->cls->name, (unsigned)tr.saturations);
+  assert_true(tr.saturations > 0);
+#endif
+}
+
+void att_check_partials(const hk_model_class *cls, const void *inst, hk_real *x, const hk_real *u, int qi) {
+  hk_mt_check_partials(cls, inst, x, NULL, u, 1e-6);
+  x[qi] = HK_R(0.9);
+  hk_mt_check_partials(cls, inst, x, NULL, u, 1e-6);
+}
+
 void att_q_axis(double a, const double *k, double *q) {
   q[0] = cos(a / 2);
   for (int i = 0; i < 3; i++) q[1 + i] = k[i] * sin(a / 2);

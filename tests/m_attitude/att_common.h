@@ -29,6 +29,14 @@ double att_drift(const hk_mt_scenario *sc, att_inv_fn inv, void *ctx);
  *  ratio r/r2 lies in [lo, hi] and prints it. */
 void att_expect_order(const char *what, double r, double r2, double lo, double hi);
 
+/** Run sc beyond the envelope: nothing wraps (|q| stays 1 at trace columns qcol..qcol+3, the
+ *  rates at wcol..wcol+2 stay below wmax) and, in the fixed build, saturations are counted. */
+void att_beyond_envelope(const hk_mt_scenario *sc, int qcol, int wcol, double wmax);
+
+/** Analytic partials against differences at x and again with x[qi] = 0.9 (the quaternion
+ *  x[qi..qi+3] off the unit sphere: the models' forms are homogeneous, so they must hold there too). */
+void att_check_partials(const hk_model_class *cls, const void *inst, hk_real *x, const hk_real *u, int qi);
+
 /** q = (cos(a/2), k sin(a/2)) for the unit axis k (angle-axis, (6.158)). */
 void att_q_axis(double a, const double *k, double *q);
 /** r = p (x) q (6.172), written out. */

@@ -125,20 +125,9 @@ static void test_beyond_envelope(void **state) {
   (void)state;
   /* |w| = 350 rad/s: the gyroscopic product A (Jn w x w) reaches 4e4 > 32767 in fixed point */
   static const double x0[] = {1, 0, 0, 0, 200, 200, 200};
-  static hk_mt_trace tr;
   hk_mt_scenario sc = {.cls = &hk_rigid_body_class, .p = p_tumble, .x0 = x0, .method = HK_RK4, .h = 1e-4,
                        .nsteps = 100, .every = 10};
-  hk_mt_run(&sc, &tr);
-  for (int k = 0; k < tr.n; k++) {
-    const double *q = &tr.v[k][10];
-    /* no wrap: the quaternion stays a unit quaternion and the rates stay near their start */
-    hk_assert_close(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3], 1, HK_TOL(1e-9, 1e-5, 1e-3));
-    for (int i = 0; i < 3; i++) assert_true(fabs(tr.v[k][14 + i]) < 400);
-  }
-#if HK_SCALAR == HK_SCALAR_FIXED
-  printf("beyond envelope: %u saturations\n", (unsigned)tr.saturations);
-  assert_true(tr.saturations > 0);
-#endif
+  att_beyond_envelope(&sc, 10, 14, 400);
 }
 
 static void test_params(void **state) {
@@ -170,9 +159,7 @@ static void test_partials(void **state) {
     /* a unit and a non-unit quaternion (the homogeneous forms hold off the sphere too) */
     hk_real x[7] = {HK_R(0.8), HK_R(0.3), HK_R(-0.4), HK_R(0.33), HK_R(0.3), HK_R(-0.7), HK_R(1.1)};
     hk_real u[3] = {HK_R(0.2), HK_R(-0.1), HK_R(0.3)};
-    hk_mt_check_partials(&hk_rigid_body_class, &inst, x, NULL, u, 1e-6);
-    x[0] = HK_R(0.9);
-    hk_mt_check_partials(&hk_rigid_body_class, &inst, x, NULL, u, 1e-6);
+    att_check_partials(&hk_rigid_body_class, &inst, x, u, 0);
   }
 }
 
