@@ -30,7 +30,7 @@
 
 /** Coefficients derived at init. */
 typedef struct hk_cart_double_pendulum {
-  hk_rig_cart c;
+  hk_rig_cart c; /**< first member: the class functions of rig_util.h take the instance as it */
 } hk_cart_double_pendulum;
 
 /** The class descriptor. */

@@ -8,10 +8,7 @@ static const hk_var xs[] = {
     {"w", "rad/s", -1e4, 1e4, 0, 1, HK_X_VEL},
     {"i_a", "A", -1e3, 1e3, 0, 1, HK_X_OTHER}, /* per-unit of I_b (xscale) */
 };
-static const hk_var us[] = {
-    {"u_a", "V", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"F_d", "N", -1e4, 1e4, 0, 1, HK_X_OTHER},
-};
+static const hk_var us[] = {HK_RIG_CART_INPUTS};
 static const hk_var ys[] = {
     {"x", "m", -1e4, 1e4, 0, 1, HK_X_OTHER},
     {"th", "rad", -0.5, 0.5, 0, HK_TURN, HK_X_OTHER},
@@ -21,17 +18,11 @@ static const hk_var ys[] = {
 };
 /* nominal values [illustrative]: see the header */
 static const hk_var ps[] = {
-    {"m_v", "kg", 1e-3, 1e4, 0.94, 1, HK_X_OTHER},
+    HK_RIG_CART_MASS_PARAM,
     {"m_b", "kg", 1e-4, 1e4, 0.23, 1, HK_X_OTHER},
     {"L_b", "m", 1e-3, 1e2, 0.33, 1, HK_X_OTHER},
     {"g", "m/s^2", 0, 100, 9.81, 1, HK_X_OTHER},
-    {"r", "m", 1e-4, 10, 6.35e-3, 1, HK_X_OTHER},
-    {"J_m", "kg m^2", 0, 1e3, 5.4e-6, 1, HK_X_OTHER},
-    {"K", "N m/A", 1e-9, 1e3, 0.0285, 1, HK_X_OTHER},
-    {"R_a", "ohm", 1e-4, 1e6, 2.6, 1, HK_X_OTHER},
-    {"L_a", "H", 1e-9, 1e3, 1.8e-4, 1, HK_X_OTHER},
-    {"b", "N s/m", 0, 1e6, 5.4, 1, HK_X_OTHER},
-    {"U_n", "V", 1e-3, 1e6, 24.0, 1, HK_X_OTHER},
+    HK_RIG_CART_DRIVE_PARAMS,
 };
 static const char *const dn[] = {"th_rev"};
 
@@ -39,32 +30,6 @@ static hk_status init(void *inst, const double *p, hk_msg *msg) {
   hk_cart_pendulum *m = inst;
   return hk_rig_cart_init(&m->c, 1, p[0], &p[1], &p[2], p[3], p[4], p[5], p[6], p[7], p[8], p[9], p[10], msg);
 }
-
-static void outputs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *y) {
-  hk_cart_pendulum_y(inst, x, d, u, y);
-}
-
-static void derivs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *dx) {
-  hk_cart_pendulum_dx(inst, x, d, u, dx);
-}
-
-static void partials(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *fx,
-                     hk_real *fu, hk_real *yx, hk_real *yu) {
-  (void)d;
-  hk_rig_cart_partials(&((const hk_cart_pendulum *)inst)->c, x, u, fx, fu, yx, yu);
-}
-
-static void update(const void *inst, hk_real *x, int32_t *d, const hk_real *u) {
-  (void)u;
-  hk_rig_cart_wrap(&((const hk_cart_pendulum *)inst)->c, x, d);
-}
-
-static double energy(const void *inst, const hk_real *x, const int32_t *d) {
-  (void)d;
-  return hk_rig_cart_energy(&((const hk_cart_pendulum *)inst)->c, x);
-}
-
-static double xscale(const void *inst, int i) { return hk_rig_cart_xscale(&((const hk_cart_pendulum *)inst)->c, i); }
 
 const hk_model_class hk_cart_pendulum_class = {
     .name = "cart_pendulum",
@@ -76,10 +41,10 @@ const hk_model_class hk_cart_pendulum_class = {
     .d_names = dn,
     .size = sizeof(hk_cart_pendulum),
     .init = init,
-    .outputs = outputs,
-    .derivs = derivs,
-    .partials = partials,
-    .update = update,
-    .energy = energy,
-    .xscale = xscale,
+    .outputs = hk_rig_cart_cls_outputs,
+    .derivs = hk_rig_cart_cls_derivs,
+    .partials = hk_rig_cart_cls_partials,
+    .update = hk_rig_cart_cls_update,
+    .energy = hk_rig_cart_cls_energy,
+    .xscale = hk_rig_cart_cls_xscale,
 };

@@ -80,7 +80,8 @@ static void partials(const void *inst, const hk_real *x, const int32_t *d, const
   hk_real ph_t = hk_mul(tp, hk_madd(hk_mul(p->g_l, c), hk_mul(w1, w1), c2));
   hk_real ph_1 = hk_mul(hk_mul(HK_R(2), w1), sc);
   hk_real cj2 = hk_mul(HK_R(2), p->c_j);
-  hk_real f_t = hk_neg(hk_mul(tp, hk_madd(hk_mul(hk_mul(p->b_j, c), hk_mul(w2, w2)), hk_mul(cj2, c2), hk_mul(w1, w2))));
+  hk_real f_t =
+      hk_neg(hk_mul(tp, hk_madd(hk_mul(hk_mul(p->b_j, c), hk_mul(w2, w2)), hk_mul(cj2, c2), hk_mul(w1, w2))));
   hk_real f_1 = hk_neg(hk_madd(p->c_b, hk_mul(cj2, sc), w2));
   hk_real f_2 = hk_neg(hk_madd(hk_mul(hk_mul(HK_R(2), p->b_j), hk_mul(s, w2)), hk_mul(cj2, sc), w1));
   hk_real d_t = hk_mul(hk_mul(tp, HK_R(2)), hk_mul(p->rho, sc));

@@ -33,8 +33,8 @@
  * Energy (7.195) + magnetic: V = (J1 + m L1^2 + m L2^2 s^2) w1^2/2 + m L2^2 w2^2/2 - m L1 L2 c w1 w2
  *   + m g L2 c + L_a i_a^2/2, dV/dt = u_a i_a - R_a i_a^2 - b1 w1^2 + T_d w1 ((7.196)).
  * Linearised [derived]: upright, free arm (K -> 0, b1 = 0): s^2 = (J1 + m L1^2) g/(J1 L2);
- *   hanging: oscillation at w^2 = (J1 + m L1^2) g/(J1 L2). With the motor: 0 (th1; nominal unstable pole 15.96 1/s, free 17.20)
- *   and the roots of the quartic in tests/m_rigs/test_rig_eig.cpp.
+ *   hanging: oscillation at w^2 = (J1 + m L1^2) g/(J1 L2). With the motor: 0 (th1) and the roots
+ *   of the quartic in tests/m_rigs/test_rig_eig.cpp; nominal unstable pole 15.96 1/s (17.20 free).
  * Hazards: the armature mode -1/T_a (-7.2e3 1/s nominal) is stiff: use rosenbrock2 at h <= 1 ms,
  * or RK4 at h <= T_a; one wrap per step covers |w| < pi/h.
  */

@@ -240,4 +240,61 @@ static inline double hk_rig_cart_xscale(const hk_rig_cart *c, int i) {
   return i == 2 * c->n + 2 ? c->a.ib : 1.0;
 }
 
+/* ---- metadata rows the carts share ------------------------------------------------------ */
+
+/** Inputs of a cart: u_a [V], F_d [N]. */
+#define HK_RIG_CART_INPUTS                                                                              \
+  {"u_a", "V", -1e4, 1e4, 0, 1, HK_X_OTHER}, {"F_d", "N", -1e4, 1e4, 0, 1, HK_X_OTHER}
+
+/** Drive parameters after g (nominal [illustrative]: the cart_pendulum.h rig). */
+#define HK_RIG_CART_DRIVE_PARAMS                                                                        \
+  {"r", "m", 1e-4, 10, 6.35e-3, 1, HK_X_OTHER}, {"J_m", "kg m^2", 0, 1e3, 5.4e-6, 1, HK_X_OTHER},       \
+      {"K", "N m/A", 1e-9, 1e3, 0.0285, 1, HK_X_OTHER}, {"R_a", "ohm", 1e-4, 1e6, 2.6, 1, HK_X_OTHER},  \
+      {"L_a", "H", 1e-9, 1e3, 1.8e-4, 1, HK_X_OTHER}, {"b", "N s/m", 0, 1e6, 5.4, 1, HK_X_OTHER},       \
+      {"U_n", "V", 1e-3, 1e6, 24.0, 1, HK_X_OTHER}
+
+/** The cart's first parameters: m_v [kg], then one pendulum's mass and length. */
+#define HK_RIG_CART_MASS_PARAM {"m_v", "kg", 1e-3, 1e4, 0.94, 1, HK_X_OTHER}
+
+/* ---- class functions of a model whose instance begins with an hk_rig_cart -------------- */
+
+/** Outputs (hk_model_class.outputs). */
+static inline void hk_rig_cart_cls_outputs(const void *inst, const hk_real *x, const int32_t *d,
+                                           const hk_real *u, hk_real *y) {
+  (void)d, (void)u;
+  hk_rig_cart_y((const hk_rig_cart *)inst, x, y);
+}
+
+/** Derivatives (hk_model_class.derivs). */
+static inline void hk_rig_cart_cls_derivs(const void *inst, const hk_real *x, const int32_t *d,
+                                          const hk_real *u, hk_real *dx) {
+  (void)d;
+  hk_rig_cart_dx((const hk_rig_cart *)inst, x, u, dx);
+}
+
+/** Analytic partials (hk_model_class.partials). */
+static inline void hk_rig_cart_cls_partials(const void *inst, const hk_real *x, const int32_t *d,
+                                            const hk_real *u, hk_real *fx, hk_real *fu, hk_real *yx,
+                                            hk_real *yu) {
+  (void)d;
+  hk_rig_cart_partials((const hk_rig_cart *)inst, x, u, fx, fu, yx, yu);
+}
+
+/** Discrete update: the angle wraps (hk_model_class.update). */
+static inline void hk_rig_cart_cls_update(const void *inst, hk_real *x, int32_t *d, const hk_real *u) {
+  (void)u;
+  hk_rig_cart_wrap((const hk_rig_cart *)inst, x, d);
+}
+
+/** Stored energy [J] (hk_model_class.energy). */
+static inline double hk_rig_cart_cls_energy(const void *inst, const hk_real *x, const int32_t *d) {
+  (void)d;
+  return hk_rig_cart_energy((const hk_rig_cart *)inst, x);
+}
+
+/** SI state bases (hk_model_class.xscale). */
+static inline double hk_rig_cart_cls_xscale(const void *inst, int i) {
+  return hk_rig_cart_xscale((const hk_rig_cart *)inst, i);
+}
+
 #endif

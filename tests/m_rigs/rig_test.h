@@ -109,6 +109,54 @@ static inline double rig_freq0(const hk_mt_scenario *sc0, const hk_mt_scenario *
   return (4 * f1 - f2) / 3;
 }
 
+/** The carts' energy-test inputs: u_a [V], F_d [N] over the nominal envelope. */
+static inline void rig_cart_drive(double t, double *u, void *ctx) {
+  (void)ctx;
+  u[0] = 6 * sin(5 * t) + 3 * cos(11 * t);
+  u[1] = 0.5 * sin(7 * t);
+}
+
+/** The carts' cross-build inputs. */
+static inline void rig_cart_xb_drive(double t, double *u, void *ctx) {
+  (void)ctx;
+  u[0] = 4 * sin(3 * t) + 2 * sin(7.3 * t);
+  u[1] = 0.3 * sin(5 * t);
+}
+
+/** The energy identity every rig test checks (scenario with Heun at h): double, Heun's order
+ *  (ratio near 4) and RK4's with Simpson (near 16, residual at h below rk4_tol); float, Heun's
+ *  order (its rounding is far below Heun's residual); fixed, the residual at h below fixed_tol
+ *  (Heun's plus the Q15.16 rounding) and still falling with h. */
+static inline void rig_check_energy(hk_mt_scenario sc, rig_fn v, rig_fn pw, double rk4_tol, double fixed_tol) {
+  double r1, q = rig_energy_order(sc, v, pw, 0, &r1);
+#if HK_SCALAR == HK_SCALAR_DOUBLE
+  assert_true(q > 3.5 && q < 4.5);
+  sc.method = HK_RK4;
+  q = rig_energy_order(sc, v, pw, 1, &r1);
+  assert_true(q > 13 && q < 19);
+  assert_true(r1 < rk4_tol);
+  (void)fixed_tol;
+#elif HK_SCALAR == HK_SCALAR_FLOAT
+  assert_true(q > 3.5 && q < 4.5);
+  (void)rk4_tol, (void)fixed_tol;
+#else
+  assert_true(r1 < fixed_tol && q > 3);
+  (void)rk4_tol;
+#endif
+}
+
+/** Analytic partials against central differences at npts per-unit points x (nx values each,
+ *  row-major) with the inputs u (SI = per-unit for the rigs' inputs), for an initialised inst. */
+static inline void rig_check_partials(const hk_model_class *cls, const void *inst, const double *pts, int npts,
+                                      const double *u) {
+  hk_real x[HK_MODEL_MAX_STATES], hu[HK_MODEL_MAX_INPUTS];
+  for (int i = 0; i < cls->nu; i++) hu[i] = hk_from_double(u[i]);
+  for (int k = 0; k < npts; k++) {
+    for (int i = 0; i < cls->nx; i++) x[i] = hk_from_double(pts[k * cls->nx + i]);
+    hk_mt_check_partials(cls, inst, x, NULL, hu, 1e-6);
+  }
+}
+
 /** Beyond the envelope: the scenario run with the counters reset; in the fixed build the
  *  saturations must be counted; in every build output `out` must end with the sign `sign`
  *  and never take the other one (nothing wraps). */

@@ -28,12 +28,6 @@ static double pw_cart(const double *x, const double *u, const double *p) {
   return u[0] * x[4] - p[RA] * x[4] * x[4] - p[B] * x[2] * x[2] + u[1] * x[2];
 }
 
-static void drive(double t, double *u, void *ctx) {
-  (void)ctx;
-  u[0] = 6 * sin(5 * t) + 3 * cos(11 * t);
-  u[1] = 0.5 * sin(7 * t);
-}
-
 static void nominal(double *p) { hk_mt_nominal(&hk_cart_pendulum_class, p); }
 
 static void test_energy(void **state) {
@@ -42,20 +36,10 @@ static void test_energy(void **state) {
   nominal(p);
   p[LA] = 2.6e-2; /* T_a = 10 ms: the explicit methods at h = 1 ms are then stable */
   const double x0[] = {0.05, 0.35 * HK_TURN, 0.2, -1.0, 0.3};
-  hk_mt_scenario sc = {.cls = &hk_cart_pendulum_class, .p = p, .x0 = x0, .input = drive, .method = HK_HEUN,
+  hk_mt_scenario sc = {.cls = &hk_cart_pendulum_class, .p = p, .x0 = x0, .input = rig_cart_drive,
+                       .method = HK_HEUN,
                        .h = 1e-3, .nsteps = 1000};
-  double r1, q = rig_energy_order(sc, v_cart, pw_cart, 0, &r1);
-#if HK_SCALAR == HK_SCALAR_DOUBLE
-  assert_true(q > 3.5 && q < 4.5);
-  sc.method = HK_RK4;
-  q = rig_energy_order(sc, v_cart, pw_cart, 1, &r1);
-  assert_true(q > 13 && q < 19);
-  assert_true(r1 < 1e-6);
-#elif HK_SCALAR == HK_SCALAR_FLOAT
-  assert_true(q > 3.5 && q < 4.5); /* float rounding is far below Heun's residual */
-#else
-  assert_true(r1 < 1.5e-3 && q > 3); /* Heun's 6.4e-4 plus the Q15.16 rounding */
-#endif
+  rig_check_energy(sc, v_cart, pw_cart, 1e-6, 1.5e-3);
 }
 
 static void test_hanging_oscillation(void **state) {
@@ -103,17 +87,12 @@ static void test_steady_speed(void **state) {
   hk_assert_close(x[4], p[B] * vss / kr, HK_TOL(1e-4, 1e-4, 2e-3) * p[B] * vss / kr);
 }
 
-static void xb_drive(double t, double *u, void *ctx) {
-  (void)ctx;
-  u[0] = 4 * sin(3 * t) + 2 * sin(7.3 * t);
-  u[1] = 0.3 * sin(5 * t);
-}
-
 static void test_builds(void **state) {
   (void)state;
   static hk_mt_trace tr;
   const double x0[] = {0, 0.4 * HK_TURN, 0, 0, 0};
-  hk_mt_scenario sc = {.cls = &hk_cart_pendulum_class, .x0 = x0, .input = xb_drive, .method = HK_ROSENBROCK2,
+  hk_mt_scenario sc = {.cls = &hk_cart_pendulum_class, .x0 = x0, .input = rig_cart_xb_drive,
+                       .method = HK_ROSENBROCK2,
                        .h = 1e-3, .nsteps = 2000, .every = 10};
   hk_mt_run(&sc, &tr);
   hk_mt_check_builds(&sc, &tr, "rig_cart", ref_rig_cart);
@@ -156,11 +135,8 @@ static void test_partials(void **state) {
   nominal(p);
   assert_int_equal(hk_cart_pendulum_class.init(&inst, p, &msg), HK_OK);
   const double pts[3][5] = {{0.1, 0.07, 0.3, -2.0, 0.2}, {-0.2, -0.31, -0.5, 4.0, -0.1}, {0, 0.45, 1.0, 0.5, 0.05}};
-  for (int k = 0; k < 3; k++) {
-    hk_real x[5], u[2] = {HK_R(3.0), HK_R(-0.4)};
-    for (int i = 0; i < 5; i++) x[i] = hk_from_double(pts[k][i]);
-    hk_mt_check_partials(&hk_cart_pendulum_class, &inst, x, NULL, u, 1e-6);
-  }
+  const double u[2] = {3.0, -0.4};
+  rig_check_partials(&hk_cart_pendulum_class, &inst, &pts[0][0], 3, u);
 }
 
 int main(void) {

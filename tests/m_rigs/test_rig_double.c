@@ -30,12 +30,6 @@ static double pw_dbl(const double *x, const double *u, const double *p) {
   return u[0] * x[6] - p[RA] * x[6] * x[6] - p[B] * x[3] * x[3] + u[1] * x[3];
 }
 
-static void drive(double t, double *u, void *ctx) {
-  (void)ctx;
-  u[0] = 6 * sin(5 * t) + 3 * cos(11 * t);
-  u[1] = 0.5 * sin(7 * t);
-}
-
 static void nominal(double *p) { hk_mt_nominal(&hk_cart_double_pendulum_class, p); }
 
 static void test_energy(void **state) {
@@ -44,20 +38,9 @@ static void test_energy(void **state) {
   nominal(p);
   p[LA] = 2.6e-2; /* T_a = 10 ms: the explicit methods at h = 1 ms are then stable */
   const double x0[] = {0.05, 0.35 * HK_TURN, -0.3 * HK_TURN, 0.2, -1.0, 2.0, 0.3};
-  hk_mt_scenario sc = {.cls = &hk_cart_double_pendulum_class, .p = p, .x0 = x0, .input = drive,
+  hk_mt_scenario sc = {.cls = &hk_cart_double_pendulum_class, .p = p, .x0 = x0, .input = rig_cart_drive,
                        .method = HK_HEUN, .h = 1e-3, .nsteps = 1000};
-  double r1, q = rig_energy_order(sc, v_dbl, pw_dbl, 0, &r1);
-#if HK_SCALAR == HK_SCALAR_DOUBLE
-  assert_true(q > 3.5 && q < 4.5);
-  sc.method = HK_RK4;
-  q = rig_energy_order(sc, v_dbl, pw_dbl, 1, &r1);
-  assert_true(q > 13 && q < 19);
-  assert_true(r1 < 1e-6);
-#elif HK_SCALAR == HK_SCALAR_FLOAT
-  assert_true(q > 3.5 && q < 4.5); /* float rounding is far below Heun's residual */
-#else
-  assert_true(r1 < 1.5e-3 && q > 3); /* Heun's 6.4e-4 plus the Q15.16 rounding */
-#endif
+  rig_check_energy(sc, v_dbl, pw_dbl, 1e-6, 1.5e-3);
 }
 
 /* the hanging modes, free cart: with m = Mt - m_b - m_c, sigma = w^2 solves
@@ -95,17 +78,11 @@ static void test_hanging_modes(void **state) {
   }
 }
 
-static void xb_drive(double t, double *u, void *ctx) {
-  (void)ctx;
-  u[0] = 4 * sin(3 * t) + 2 * sin(7.3 * t);
-  u[1] = 0.3 * sin(5 * t);
-}
-
 static void test_builds(void **state) {
   (void)state;
   static hk_mt_trace tr;
   const double x0[] = {0, 0.4 * HK_TURN, -0.42 * HK_TURN, 0, 0, 0, 0};
-  hk_mt_scenario sc = {.cls = &hk_cart_double_pendulum_class, .x0 = x0, .input = xb_drive,
+  hk_mt_scenario sc = {.cls = &hk_cart_double_pendulum_class, .x0 = x0, .input = rig_cart_xb_drive,
                        .method = HK_ROSENBROCK2, .h = 1e-3, .nsteps = 2000, .every = 10};
   hk_mt_run(&sc, &tr);
   hk_mt_check_builds(&sc, &tr, "rig_double", ref_rig_double);
@@ -141,11 +118,8 @@ static void test_partials(void **state) {
   nominal(p);
   assert_int_equal(hk_cart_double_pendulum_class.init(&inst, p, &msg), HK_OK);
   const double pts[2][7] = {{0.1, 0.07, -0.2, 0.3, -2.0, 1.5, 0.2}, {-0.2, -0.41, 0.33, -0.5, 4.0, -3.0, -0.1}};
-  for (int k = 0; k < 2; k++) {
-    hk_real x[7], u[2] = {HK_R(3.0), HK_R(-0.4)};
-    for (int i = 0; i < 7; i++) x[i] = hk_from_double(pts[k][i]);
-    hk_mt_check_partials(&hk_cart_double_pendulum_class, &inst, x, NULL, u, 1e-6);
-  }
+  const double u[2] = {3.0, -0.4};
+  rig_check_partials(&hk_cart_double_pendulum_class, &inst, &pts[0][0], 2, u);
 }
 
 int main(void) {

@@ -40,18 +40,7 @@ static void test_energy(void **state) {
   const double x0[] = {0.1, 0.35 * HK_TURN, 3.0, -2.0, 0.05};
   hk_mt_scenario sc = {.cls = &hk_furuta_class, .p = p, .x0 = x0, .input = drive, .method = HK_HEUN, .h = 1e-3,
                        .nsteps = 1000};
-  double r1, q = rig_energy_order(sc, v_fur, pw_fur, 0, &r1);
-#if HK_SCALAR == HK_SCALAR_DOUBLE
-  assert_true(q > 3.5 && q < 4.5);
-  sc.method = HK_RK4;
-  q = rig_energy_order(sc, v_fur, pw_fur, 1, &r1);
-  assert_true(q > 13 && q < 19);
-  assert_true(r1 < 1e-5);
-#elif HK_SCALAR == HK_SCALAR_FLOAT
-  assert_true(q > 3.5 && q < 4.5); /* float rounding is far below Heun's residual */
-#else
-  assert_true(r1 < 5e-3 && q > 3);  /* Heun's residual plus the Q15.16 rounding */
-#endif
+  rig_check_energy(sc, v_fur, pw_fur, 1e-5, 5e-3);
 }
 
 static void test_hanging_oscillation(void **state) {
@@ -141,12 +130,10 @@ static void test_partials(void **state) {
   hk_msg msg;
   nominal(p);
   assert_int_equal(hk_furuta_class.init(&inst, p, &msg), HK_OK);
-  const double pts[3][5] = {{0.1, 0.07, 3.0, -2.0, 0.2}, {-0.2, -0.31, -5.0, 4.0, -0.1}, {0.4, 0.45, 10.0, 0.5, 0.05}};
-  for (int k = 0; k < 3; k++) {
-    hk_real x[5], u[2] = {HK_R(3.0), HK_R(-0.004)};
-    for (int i = 0; i < 5; i++) x[i] = hk_from_double(pts[k][i]);
-    hk_mt_check_partials(&hk_furuta_class, &inst, x, NULL, u, 1e-6);
-  }
+  const double pts[3][5] = {
+      {0.1, 0.07, 3.0, -2.0, 0.2}, {-0.2, -0.31, -5.0, 4.0, -0.1}, {0.4, 0.45, 10.0, 0.5, 0.05}};
+  const double u[2] = {3.0, -0.004};
+  rig_check_partials(&hk_furuta_class, &inst, &pts[0][0], 3, u);
 }
 
 int main(void) {
