@@ -29,7 +29,8 @@ static inline double rig_angle(int i, int k) {
   return hk_turns_to_rad(hk_sys_state(&hk_mt_sys, i), hk_mt_sys.d[hk_mt_sys.m[0].d0 + k]);
 }
 
-/** |V(end) - V(0) - integral of P| / max |V| - V(0)| over the run: the inputs enter as the
+/** |V(end) - V(0) - integral of P| / max |V - V(0)| over the run (and the model's energy
+ *  function against V at the end): the inputs enter as the
  *  model saw them (ZOH), the power by the trapezoidal rule per step (simpson = 0, second-order
  *  methods) or Simpson's rule over step pairs with the inputs held over the pair (simpson = 1,
  *  RK4), so the residual falls as h^p. */
@@ -64,7 +65,11 @@ static inline double rig_energy_residual(const hk_mt_scenario *sc, rig_fn v, rig
     }
     vmax = fmax(vmax, fabs(v(x, u, p) - v0));
   }
-  return fabs(v(x, u, p) - v0 - integral) / vmax;
+  /* the model's own energy function agrees with the test's storage function (the fixed build
+   * evaluates cos in Q15.16) */
+  double vt = v(x, u, p);
+  hk_assert_close(hk_sys_energy(s), vt, HK_TOL(1e-12, 1e-6, 1e-4) * (1 + fabs(vt)));
+  return fabs(vt - v0 - integral) / vmax;
 }
 
 /** Residuals at h and h/2; returns their ratio (and the residual at h in *r1). */
