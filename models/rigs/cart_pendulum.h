@@ -22,7 +22,7 @@
  * |x| <= 100 m, |w| <= 100 rad/s (w^2 <= 1e4; saturates, counted, beyond 181 rad/s); then |i*|
  * <= 1 and every derivative fits. Refused at init: a cart lighter than 1e-3 of the total
  * (m_v + J_m/r^2 against m_b), and any coefficient the build cannot hold (2 R_a/L_a, the
- * current slew, bounds T_a >= 2/32767 s in fixed point).
+ * current slew, bounds T_a >= 2/32767 s = 61 us in fixed point; the nominal T_a is 69 us).
  * Nominal parameters [illustrative]: a Quanser-IP02-like cart (m_v 0.94 kg, r 6.35 mm, geared
  * motor K 0.0285 N m/A, J_m 5.4e-6 kg m^2, R_a 2.6 ohm, L_a 0.18 mH, b 5.4 N s/m) with a point
  * mass m_b 0.23 kg at L_b 0.33 m; U_n = 24 V (twice the 12 V drive, for headroom).
@@ -32,6 +32,8 @@
  * motor the poles are 0 and the roots of the quartic in tests/m_rigs/test_rig_eig.cpp.
  * Hazards: the armature mode -1/T_a (-14.4e3 1/s nominal) is stiff: explicit RK4 needs h <
  * 2.78 T_a; use rosenbrock2 (L-stable, analytic partials) at h <= 1 ms, or RK4 at h <= T_a.
+ * In float the angle's ulp is 6e-8 turns (3.7e-7 rad) near the hanging position (+-0.5 turns):
+ * small swings there are integrated with a 1e-5 relative frequency error (tests/m_rigs).
  * The upright is unstable (nominal pole 5.63 1/s with the motor, 6.01 free): open-loop runs from
  * near the upright diverge between builds.
  */

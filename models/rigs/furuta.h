@@ -36,7 +36,8 @@
  *   hanging: oscillation at w^2 = (J1 + m L1^2) g/(J1 L2). With the motor: 0 (th1) and the roots
  *   of the quartic in tests/m_rigs/test_rig_eig.cpp; nominal unstable pole 15.96 1/s (17.20 free).
  * Hazards: the armature mode -1/T_a (-7.2e3 1/s nominal) is stiff: use rosenbrock2 at h <= 1 ms,
- * or RK4 at h <= T_a; one wrap per step covers |w| < pi/h.
+ * or RK4 at h <= T_a; one wrap per step covers |w| < pi/h. Float near the hanging position: see
+ * cart_pendulum.h.
  */
 #ifndef HK_FURUTA_H
 #define HK_FURUTA_H
