@@ -32,7 +32,6 @@
 
 /** Norm strategies for the quaternion (parameter `norm`). */
 enum {
-  HK_RB_NORM_NONE = 0,     /**< integrate q as it is (for studying the integrator) */
   HK_RB_NORM_PROJECT = 1,  /**< q := q/|q| after each step, the kernel's project hook ((6.338), (14.251)) */
   HK_RB_NORM_FEEDBACK = 2  /**< + (lambda/2)(1 - q.q) q in q' ((6.336) with the (6.337) erratum) */
 };
@@ -82,7 +81,7 @@ typedef struct hk_rb_norm {
       {"J13", "kg m^2", -1e6, 1e6, 0, 1, HK_X_OTHER}, {"J23", "kg m^2", -1e6, 1e6, 0, 1, HK_X_OTHER}
 /** The norm strategy and the feedback gain lambda [1/s]. */
 #define HK_RB_PARS_NORM                                                                              \
-  {"norm", "1", 0, 2, 1, 1, HK_X_OTHER}, {"lambda", "1/s", 0, 1e4, 100, 1, HK_X_OTHER}
+  {"norm", "-", 1, 2, 1, 1, HK_X_OTHER}, {"lambda", "1/s", 0, 1e4, 100, 1, HK_X_OTHER}
 
 /** Zero the four partial-derivative blocks before a model fills its nonzero entries. */
 static inline void hk_rb_zero_partials(hk_real *fx, hk_real *fu, hk_real *yx, hk_real *yu, int nx, int nu, int ny) {
@@ -151,10 +150,12 @@ static inline hk_status hk_rb_inertia_init(hk_rb_inertia *ri, const double *p, d
   return st;
 }
 
-/** The norm strategy from parameters (norm, lambda [1/s]); refuses a norm that is not 0, 1 or 2. */
+/** The norm strategy from parameters (norm, lambda [1/s]); refuses a norm that is not 1 or 2
+ *  (quat_kin's norm = 0, the Cayley update, needs w held over the step, which Euler's equations
+ *  do not give). */
 static inline hk_status hk_rb_norm_init(hk_rb_norm *n, double norm, double lambda, hk_msg *msg) {
-  if (norm != 0 && norm != 1 && norm != 2) {
-    hk_msgf(msg, "norm = %g: must be 0 (none), 1 (projection) or 2 (feedback)", norm);
+  if (norm != 1 && norm != 2) {
+    hk_msgf(msg, "norm = %g: must be 1 (projection) or 2 (feedback)", norm);
     return HK_EINVAL;
   }
   n->mode = (int32_t)norm;
@@ -295,7 +296,7 @@ static inline void hk_rb_rpy_r(const hk_real *q, hk_real *r, hk_real *D) {
   for (int i = 0; i < 20; i++) D[i] = hk_muli(g[i], 2);
 }
 
-/** Roll, pitch, yaw in turns (R(q) = Rz(yaw) Ry(pitch) Rx(roll), §1.4 / (6.113)); pitch by atan2
+/** Roll, pitch, yaw in turns (R(q) = Rz(yaw) Ry(pitch) Rx(roll), (6.125)); pitch by atan2
  *  against the cos, so nothing is clamped; when Dy is not NULL its partials wrt q (3x4, stride ld). */
 static inline void hk_rb_rpy(const hk_real *q, hk_real *y, hk_real *Dy, int ld) {
   hk_real r[5], D[20];

@@ -8,15 +8,16 @@
  * product of inertia enters with the sign the matrix has).
  * States: q0..q3 (eta, eps1..3) [1], w1..w3 [rad/s] (body). Input: tau1..3 [N m] (body axes).
  * Outputs: q0..q3, w1..w3 [rad/s], roll, pitch, yaw [rad, held in turns, scale HK_TURN]:
- * R(q) = Rz(yaw) Ry(pitch) Rx(roll) (§1.4; pitch in [-1/4, 1/4] turn). None feeds through.
+ * R(q) = Rz(yaw) Ry(pitch) Rx(roll) ((6.125); pitch in [-1/4, 1/4] turn). None feeds through.
  * Norm (parameter norm, §2.4 / (6.336)-(6.338)): 1 (default) the kernel's project hook q := q/|q|
  * after each step; 2 the feedback term (lambda/2)(1 - q.q) q in q' (the (6.337) erratum: it
- * gives e' = -lambda e, e = 1 - q.q; stiff: RK4 needs lambda h < 2.78); 0 none.
+ * gives e' = -lambda e, e = 1 - q.q; stiff: RK4 needs lambda h < 2.78). The values are
+ * quat_kin's; its norm = 0 (the Cayley update) is refused here: it needs w held over the step.
  * Scaling (rb_util.h): Jn = J/J_max, w' = A (Jn w x w + tau/J_max), A = Jn^-1. Nominal envelope
  * (fixed point, Q15.16): |w| <= 50 rad/s (the products |Jn w||w| stay below 1e4), |tau|/J_max
  * <= 1e3 rad/s^2, inertia ratios with |A| entries <= 100; the state range (guard) is |q_i| <= 1.5,
  * |w_i| <= 1000 rad/s. Refused at init: J not positive definite, Jx + Jy < Jz (and cyclic: no
- * real body), a norm other than 0/1/2, coefficients the build cannot hold (J_max J^-1 entries
+ * real body), a norm other than 1 or 2, coefficients the build cannot hold (J_max J^-1 entries
  * beyond +-32767, 1/J_max beyond +-32767 or, in fixed, below 2^-17).
  * Energy: kinetic 1/2 w.J w [J]; dE/dt = w.tau. For tau = 0 the inertial angular momentum
  * R(q) J w is constant (§3.2, the strongest test). Analytic partials.

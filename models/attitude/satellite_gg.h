@@ -21,7 +21,7 @@
  * and resolve 1.5e-5 absolute, so the fixed build refuses w0 < 0.01 rad/s (the table minimum there;
  * a real LEO orbit, w0 = 1.1e-3 rad/s, needs the float or double build, or time compression).
  * Refused: J not positive definite or violating the triangle inequalities, a norm other than
- * 0/1/2, coefficients the build cannot hold. Norm strategies as in rigid_body.h (default: the
+ * 1 or 2, coefficients the build cannot hold. Norm strategies as in rigid_body.h (default: the
  * project hook).
  * Energy (8.397): the Jacobi integral V_c = 1/2 w_cb.J w_cb + 3/2 w0^2 c3.J c3 - 1/2 w0^2 c2.J c2 [J],
  * conserved for tau = 0; dV_c/dt = w_cb.tau. ((8.393) V_i is NOT conserved: erratum.)
