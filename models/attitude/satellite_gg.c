@@ -4,8 +4,8 @@
 #include "model_util.h"
 
 #if HK_SCALAR == HK_SCALAR_FIXED
-#define W0_MIN 0.01 /* the derivatives scale with w0 (header) */
-#define W0_NOM 0.05
+#define W0_MIN 0.2 /* the derivatives scale with w0 (header) */
+#define W0_NOM 1.0
 #else
 #define W0_MIN 1e-6
 #define W0_NOM 0.0011 /* LEO at R_c = 7578 km (L12962) */
@@ -30,8 +30,8 @@ static hk_status init(void *inst, const double *p, hk_msg *msg) {
   hk_satellite_gg *m = inst;
   hk_status st = hk_rb_inertia_init(&m->in, p, p[6], msg);
   if (st == HK_OK) st = hk_rb_norm_init(&m->norm, p[7], p[8], msg);
-  if (st == HK_OK) st = hk_coef_check(&m->w0, p[6], "w0", msg);
-  if (st == HK_OK) st = hk_coef_check(&m->w0_3, 3 * p[6], "3 w0", msg);
+  if (st == HK_OK) st = hk_rb_gain_init(&m->w0, p[6], "w0", msg);
+  if (st == HK_OK) st = hk_rb_gain_init(&m->w0_3, 3 * p[6], "3 w0", msg);
   m->w0d = p[6];
   return st;
 }
@@ -61,14 +61,14 @@ static void partials(const void *inst, const hk_real *x, const int32_t *d, const
   for (int i = 0; i < 4; i++) {
     for (int j = 0; j < 4; j++) {
       hk_real s = hk_madd(hk_madd(hk_mul(Q[3 * i], P2[j]), Q[3 * i + 1], P2[4 + j]), Q[3 * i + 2], P2[8 + j]);
-      fx[NX * i + j] = hk_madd(fx[NX * i + j], m->w0, s);
+      fx[NX * i + j] = hk_add(fx[NX * i + j], hk_rb_gain_mul(m->w0, s));
     }
-    for (int j = 0; j < 3; j++) fx[NX * i + 4 + j] = hk_mul(m->w0, Q[3 * i + j]);
+    for (int j = 0; j < 3; j++) fx[NX * i + 4 + j] = hk_rb_gain_mul(m->w0, Q[3 * i + j]);
   }
   /* W rows: w0 G; 3 w0 A (c3^x Jn - (Jn c3)^x) dc3/dq; A/(J_max w0) */
   hk_rb_gyro(&m->in, x + 4, g, G, 3);
   for (int i = 0; i < 3; i++)
-    for (int j = 0; j < 3; j++) fx[NX * (4 + i) + 4 + j] = hk_mul(m->w0, G[3 * i + j]);
+    for (int j = 0; j < 3; j++) fx[NX * (4 + i) + 4 + j] = hk_rb_gain_mul(m->w0, G[3 * i + j]);
   hk_real c3[3], jc3[3], B[9], AB[9];
   hk_rb_qrot(x, -1, e3, c3);
   hk_mat3_vec(m->in.jn, c3, jc3);
@@ -89,12 +89,12 @@ static void partials(const void *inst, const hk_real *x, const int32_t *d, const
   for (int i = 0; i < 3; i++)
     for (int j = 0; j < 4; j++) {
       hk_real s = hk_madd(hk_madd(hk_mul(AB[3 * i], P3[j]), AB[3 * i + 1], P3[4 + j]), AB[3 * i + 2], P3[8 + j]);
-      fx[NX * (4 + i) + j] = hk_mul(m->w0_3, s);
+      fx[NX * (4 + i) + j] = hk_rb_gain_mul(m->w0_3, s);
     }
   for (int i = 0; i < 3; i++)
     for (int j = 0; j < 3; j++) fu[NU * (4 + i) + j] = hk_rb_gain_mul(m->in.kt, m->in.a[3 * i + j]);
   for (int i = 0; i < 4; i++) yx[NX * i + i] = HK_R(1);
-  for (int i = 0; i < 3; i++) yx[NX * (4 + i) + 4 + i] = m->w0;
+  for (int i = 0; i < 3; i++) yx[NX * (4 + i) + 4 + i] = hk_rb_gain_mul(m->w0, HK_R(1));
   hk_real y3[3];
   hk_rb_rpy(x, y3, yx + 7 * NX, NX);
 }

@@ -18,8 +18,12 @@
  * Per-unit form: W' = w0 A (Jn W x W + 3 c3 x Jn c3) + A tau/(J_max w0), q' = (w0/2) q (x) (0, W + c2),
  * (Jn = J/J_max, A = Jn^-1, rb_util.h). Envelope: |W| <= 10 (up to ten orbit rates), the
  * derivatives are then below about 100 w0 per-unit/s. Fixed point: the derivatives scale with w0
- * and resolve 1.5e-5 absolute, so the fixed build refuses w0 < 0.01 rad/s (the table minimum there;
- * a real LEO orbit, w0 = 1.1e-3 rad/s, needs the float or double build, or time compression).
+ * and resolve 1.5e-5 absolute, so slow orbits lose their small librations to that resolution (a
+ * 0.05 rad pitch libration's period is off by 1.1 % at w0 = 0.0123, 0.25 % at 0.1, 0.07 % at 0.2,
+ * 0.015 % at 1 rad/s, measured); the fixed build refuses w0 < 0.2 rad/s (the table minimum there,
+ * nominal 1 rad/s). A real LEO orbit, w0 = 1.1e-3 rad/s, needs the float or double build, or a
+ * time-compressed orbit (w0 t is the model's only time scale besides the control torque's).
+ * w0 is held as a mantissa times a power of two (rb_util.h), so it carries no systematic error.
  * Refused: J not positive definite or violating the triangle inequalities, a norm other than
  * 1 or 2, coefficients the build cannot hold. Norm strategies as in rigid_body.h (default: the
  * project hook).
@@ -41,8 +45,8 @@
 typedef struct hk_satellite_gg {
   hk_rb_inertia in; /**< torque gain 1/(J_max w0) */
   hk_rb_norm norm;
-  hk_real w0;       /**< orbit rate [rad/s] */
-  hk_real w0_3;     /**< 3 w0 */
+  hk_rb_gain w0;    /**< orbit rate [rad/s] (mantissa and power of two: no systematic error in fixed) */
+  hk_rb_gain w0_3;  /**< 3 w0 */
   double w0d;       /**< w0 in double (xscale, energy) */
 } hk_satellite_gg;
 
@@ -54,7 +58,7 @@ static inline void hk_satellite_gg_wcb(const hk_satellite_gg *p, const hk_real *
   static const hk_real e2[3] = {HK_RINIT(0), HK_RINIT(1), HK_RINIT(0)};
   hk_real c2[3];
   hk_rb_qrot(x, -1, e2, c2);
-  for (int i = 0; i < 3; i++) wcb[i] = hk_mul(p->w0, hk_add(x[4 + i], c2[i]));
+  for (int i = 0; i < 3; i++) wcb[i] = hk_rb_gain_mul(p->w0, hk_add(x[4 + i], c2[i]));
 }
 
 /** Outputs, uniform signature (hilkit compose). */
@@ -62,7 +66,7 @@ static inline void hk_satellite_gg_y(const hk_satellite_gg *p, const hk_real *x,
                                      const hk_real *u, hk_real *y) {
   (void)d, (void)u;
   for (int i = 0; i < 4; i++) y[i] = x[i];
-  for (int i = 0; i < 3; i++) y[4 + i] = hk_mul(p->w0, x[4 + i]);
+  for (int i = 0; i < 3; i++) y[4 + i] = hk_rb_gain_mul(p->w0, x[4 + i]);
   hk_rb_rpy(x, y + 7, NULL, 0);
 }
 
@@ -80,9 +84,9 @@ static inline void hk_satellite_gg_dx(const hk_satellite_gg *p, const hk_real *x
   hk_mat3_vec(p->in.jn, c3, jc3);
   hk_vec3_cross(c3, jc3, gg);
   /* A (3 w0 c3 x Jn c3 + tau/(J_max w0)) + w0 A (Jn W x W) */
-  for (int i = 0; i < 3; i++) s[i] = hk_madd(hk_rb_gain_mul(p->in.kt, u[i]), p->w0_3, gg[i]);
+  for (int i = 0; i < 3; i++) s[i] = hk_add(hk_rb_gain_mul(p->in.kt, u[i]), hk_rb_gain_mul(p->w0_3, gg[i]));
   hk_mat3_vec(p->in.a, s, as);
-  for (int i = 0; i < 3; i++) dx[4 + i] = hk_madd(as[i], p->w0, g[i]);
+  for (int i = 0; i < 3; i++) dx[4 + i] = hk_add(as[i], hk_rb_gain_mul(p->w0, g[i]));
 }
 
 #endif

@@ -124,14 +124,14 @@ static void test_control_power(void **state) {
   assert_true(r[0] < HK_TOL(1e-4, 3e-4, 3e-2));
 }
 
-static void test_pitch_period(void **state) {
-  (void)state;
-  /* pure pitch: theta'' = -(w_p^2/2) sin 2 theta, w_p = w0 sqrt(3 (Jx - Jz)/Jy) (8.386); with
-   * phi = 2 theta a pendulum of amplitude phi0, period T0 (1 + phi0^2/16 + ...), T0 = 2 pi/w_p */
-  double th0 = 0.05, x0[7], wp = sqrt(3.0 * 2 / 12), h = 0.01;
+/* pure pitch: theta'' = -(w_p^2/2) sin 2 theta, w_p = w0 sqrt(3 (Jx - Jz)/Jy) (8.386); with
+ * phi = 2 theta a pendulum of amplitude phi0, period T0 (1 + phi0^2/16 + ...), T0 = 2 pi/w_p */
+static void pitch_period(double w0) {
+  double th0 = 0.05, x0[7], wp = w0 * sqrt(3.0 * 2 / 12), h = 0.01 / w0;
+  double p[9] = {10, 12, 8, 0, 0, 0, w0, 1, 100};
   att_q_rpy(0, th0, 0, x0);
-  x0[4] = 0, x0[5] = -1.0, x0[6] = 0;
-  hk_mt_scenario sc = {.cls = &hk_satellite_gg_class, .p = p_sat, .x0 = x0, .method = HK_RK4, .h = h, .nsteps = 0};
+  x0[4] = 0, x0[5] = -w0, x0[6] = 0;
+  hk_mt_scenario sc = {.cls = &hk_satellite_gg_class, .p = p, .x0 = x0, .method = HK_RK4, .h = h, .nsteps = 0};
   hk_mt_setup(&sc);
   hk_system *s = &hk_mt_sys;
   double prev = th0, tz[3];
@@ -144,8 +144,18 @@ static void test_pitch_period(void **state) {
   }
   assert_int_equal(nz, 3);
   double T = tz[2] - tz[0], phi0 = 2 * th0, Te = 2 * ATT_PI / wp * (1 + phi0 * phi0 / 16);
-  printf("pitch libration period %.6f s, closed form %.6f s\n", T, Te);
+  printf("w0 = %g: pitch libration period %.6f s, closed form %.6f s (%s)\n", w0, T, Te, HK_SCALAR_NAME);
   hk_assert_close(T / Te, 1, HK_TOL(1e-4, 1e-4, 2e-3));
+}
+
+static void test_pitch_period(void **state) {
+  (void)state;
+  pitch_period(1.0);
+  pitch_period(0.2); /* the fixed build's smallest w0, held as mantissa * 2^-k */
+#if HK_SCALAR != HK_SCALAR_FIXED
+  /* fixed point loses this one to the derivative resolution: 1.1 % at w0 = 0.0123 (header) */
+  pitch_period(0.0123);
+#endif
 }
 
 static void test_builds(void **state) {
