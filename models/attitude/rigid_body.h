@@ -16,9 +16,11 @@
  * Scaling (rb_util.h): Jn = J/J_max, w' = A (Jn w x w + tau/J_max), A = Jn^-1. Nominal envelope
  * (fixed point, Q15.16): |w| <= 50 rad/s (the products |Jn w||w| stay below 1e4), |tau|/J_max
  * <= 1e3 rad/s^2, inertia ratios with |A| entries <= 100; the state range (guard) is |q_i| <= 1.5,
- * |w_i| <= 1000 rad/s. Refused at init: J not positive definite, Jx + Jy < Jz (and cyclic: no
- * real body), a norm other than 1 or 2, coefficients the build cannot hold (J_max J^-1 entries
- * beyond +-32767, 1/J_max beyond +-32767 or, in fixed, below 2^-17).
+ * |w_i| <= 1000 rad/s. In fixed point every derivative resolves 1.5e-5 absolute (q' is about |w|/2),
+ * so slow motion loses relative accuracy: keep |w| >~ 0.1 rad/s there (the tests run 0.1-1 rad/s
+ * within 5e-4 of full scale) or use float. Refused at init: J not positive definite, Jx + Jy < Jz
+ * (and cyclic: no real body), a norm other than 1 or 2, coefficients the build cannot hold
+ * (J_max J^-1 entries beyond +-32767, 1/J_max beyond +-32767 or, in fixed, below 2^-17).
  * Energy: kinetic 1/2 w.J w [J]; dE/dt = w.tau. For tau = 0 the inertial angular momentum
  * R(q) J w is constant (§3.2, the strongest test). Analytic partials.
  * Method: RK4 at h <= 0.1/|w|max (explicit; the torque-free flow is not stiff).

@@ -16,7 +16,8 @@
  * Parameters: m [kg], J (Jx, Jy, Jz, J12, J13, J23 as in rigid_body.h), g [m/s^2], norm, lambda.
  * Scaling (fixed point): SI states; envelope |p| <= 1e4 m, |v| <= 1e3 m/s, |w| <= 50 rad/s,
  * |F|/m <= 1e3 m/s^2, |tau|/J_max <= 1e3 rad/s^2; guard ranges |p| <= 3e4 m, |v| <= 1e4 m/s,
- * |q_i| <= 1.5, |w| <= 1000 rad/s. Refused: as rigid_body.h, plus 1/m beyond the build.
+ * |q_i| <= 1.5, |w| <= 1000 rad/s; the fixed-point resolution remarks of rigid_body.h apply
+ * (slow rotation), and positions resolve 1.5e-5 m. Refused: as rigid_body.h, plus 1/m beyond the build.
  * Energy: E = m v.v/2 + w.J w/2 + m g p3 [J]; dE/dt = v.(R(q) F) + w.tau.
  * Analytic partials. Method: RK4, h <= 0.1/|w|max.
  */
