@@ -325,22 +325,21 @@ void hk_cayley(const hk_real a[3], hk_real R[9]) {
 
 /* ---- kinematics ---- */
 
+/* 1/2 q (x) (0, w) (ref = 0) or 1/2 (0, w) (x) q (ref = 1): eta' = -eps.w/2 and
+ * eps' = (eta w +- eps x w)/2 */
+static void kin(const hk_real q[4], const hk_real w[3], int ref, hk_real dq[4]) {
+  hk_real c[3];
+  hk_vec3_cross(q + 1, w, c);
+  dq[0] = half(hk_neg(hk_vec3_dot(q + 1, w)));
+  for (int i = 0; i < 3; i++) dq[i + 1] = half(hk_madd(ref ? hk_neg(c[i]) : c[i], q[0], w[i]));
+}
+
 void hk_quat_kin(const hk_real q[4], const hk_real w[3], hk_real dq[4]) {
-  /* (6.329)-(6.330): eta' = -eps.w/2, eps' = (eta w + eps x w)/2 */
-  hk_real d0 = hk_neg(hk_vec3_dot(q + 1, w));
-  hk_real d1 = hk_msub(hk_madd(hk_mul(q[0], w[0]), q[2], w[2]), q[3], w[1]);
-  hk_real d2 = hk_msub(hk_madd(hk_mul(q[0], w[1]), q[3], w[0]), q[1], w[2]);
-  hk_real d3 = hk_msub(hk_madd(hk_mul(q[0], w[2]), q[1], w[1]), q[2], w[0]);
-  dq[0] = half(d0), dq[1] = half(d1), dq[2] = half(d2), dq[3] = half(d3);
+  kin(q, w, 0, dq); /* (6.329)-(6.330) */
 }
 
 void hk_quat_kin_ref(const hk_real q[4], const hk_real w_a[3], hk_real dq[4]) {
-  /* (6.331)-(6.332): eta' = -eps.w/2, eps' = (eta w - eps x w)/2 */
-  hk_real d0 = hk_neg(hk_vec3_dot(q + 1, w_a));
-  hk_real d1 = hk_madd(hk_msub(hk_mul(q[0], w_a[0]), q[2], w_a[2]), q[3], w_a[1]);
-  hk_real d2 = hk_madd(hk_msub(hk_mul(q[0], w_a[1]), q[3], w_a[0]), q[1], w_a[2]);
-  hk_real d3 = hk_madd(hk_msub(hk_mul(q[0], w_a[2]), q[1], w_a[1]), q[2], w_a[0]);
-  dq[0] = half(d0), dq[1] = half(d1), dq[2] = half(d2), dq[3] = half(d3);
+  kin(q, w_a, 1, dq); /* (6.331)-(6.332) */
 }
 
 void hk_quat_cayley_step(hk_real q[4], const hk_real w[3], hk_real h) {

@@ -6,7 +6,7 @@
  * the body rate omega_ab^b. The exact invariant is |q| = 1 (6.335); the parameter `norm` picks
  * how a fixed-step simulation keeps it (catalogue §6.1 item 2):
  *   norm = 0, Cayley (nominal): the implicit-midpoint (Gauss 2) step with w held over the step,
- *     q := q (x) ((1 - |c|^2), 2c)/(1 + |c|^2), c = h w/4 (hk_quat_cayley_step_c): orthogonal, so
+ *     q := q (x) ((1 - |c|^2), 2c)/(1 + |c|^2), c = h w/4 (hk_quat_cayley_step_acc): orthogonal, so
  *     |q| is kept to round-off without projection or iteration, whatever method the system runs.
  *     The step is the model's update (after each accepted step, with the input of that step and
  *     the system step given by set_step); derivs are zero, so the integrator leaves q alone.

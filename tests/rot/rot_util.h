@@ -56,22 +56,39 @@ static inline double rt_err_sign(const double *a, const double *b, int n) {
 
 /* double oracles (seed formulas written out independently of kernel/hk_rot.c) */
 
+/** C = A B, row-major 3x3 doubles (C may not alias A or B). */
+static inline void rt_mmul(const double A[9], const double B[9], double C[9]) {
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 3; j++) {
+      C[3 * i + j] = 0;
+      for (int k = 0; k < 3; k++) C[3 * i + j] += A[3 * i + k] * B[3 * k + j];
+    }
+}
+
+/** Rz(a) (6.103). */
+static inline void rt_rz(double a, double R[9]) {
+  const double Z[9] = {cos(a), -sin(a), 0, sin(a), cos(a), 0, 0, 0, 1};
+  for (int i = 0; i < 9; i++) R[i] = Z[i];
+}
+
 /** R = Rz(y) Ry(p) Rx(r) (6.101)-(6.103), (6.125), as a product of the three simple rotations. */
 static inline void rt_rpy(double r, double p, double y, double R[9]) {
-  double X[9] = {1, 0, 0, 0, cos(r), -sin(r), 0, sin(r), cos(r)};
-  double Y[9] = {cos(p), 0, sin(p), 0, 1, 0, -sin(p), 0, cos(p)};
-  double Z[9] = {cos(y), -sin(y), 0, sin(y), cos(y), 0, 0, 0, 1};
-  double T[9];
-  for (int i = 0; i < 3; i++)
-    for (int j = 0; j < 3; j++) {
-      T[3 * i + j] = 0;
-      for (int k = 0; k < 3; k++) T[3 * i + j] += Y[3 * i + k] * X[3 * k + j];
-    }
-  for (int i = 0; i < 3; i++)
-    for (int j = 0; j < 3; j++) {
-      R[3 * i + j] = 0;
-      for (int k = 0; k < 3; k++) R[3 * i + j] += Z[3 * i + k] * T[3 * k + j];
-    }
+  const double X[9] = {1, 0, 0, 0, cos(r), -sin(r), 0, sin(r), cos(r)};
+  const double Y[9] = {cos(p), 0, sin(p), 0, 1, 0, -sin(p), 0, cos(p)};
+  double Z[9], T[9];
+  rt_rz(y, Z);
+  rt_mmul(Y, X, T);
+  rt_mmul(Z, T, R);
+}
+
+/** R = Rz(psi) Ry(theta) Rz(phi), (6.126) corrected. */
+static inline void rt_zyz(double phi, double theta, double psi, double R[9]) {
+  const double Y[9] = {cos(theta), 0, sin(theta), 0, 1, 0, -sin(theta), 0, cos(theta)};
+  double Zf[9], Zp[9], T[9];
+  rt_rz(phi, Zf);
+  rt_rz(psi, Zp);
+  rt_mmul(Y, Zf, T);
+  rt_mmul(Zp, T, R);
 }
 
 /** R of a unit quaternion by (6.163): (eta^2 - e.e) I + 2 e e^T + 2 eta S(e). */

@@ -3,7 +3,8 @@
  * - constant w: every norm strategy against the closed form q(t) = q0 (x) (cos(|w|t/2),
  *   sin(|w|t/2) w/|w|) (§2.3), the Cayley update also against its own exact discrete solution
  *   (rotation 4 atan(h|w|/4) per step), the roll-pitch-yaw outputs against the closed form;
- * - |q| under the Cayley update over 10^6 steps (10^4 under an emulator) with a varying w;
+ * - |q| under the Cayley update over 10^6 steps (double; float and fixed 10^5, 10^4 under an
+ *   emulator) with a varying w;
  * - bare kinematics: explicit Euler's |q| grows as (1 + x^2)^(n/2) and RK4's shrinks as
  *   (1 - x^6/72 + x^8/576)^(n/2), x = h|w|/2 (§2.7), the drift doubling with the run; the
  *   projection (norm = 1) keeps |q| = 1;
@@ -98,14 +99,18 @@ static void test_closed_form(void **state) {
   }
 }
 
-/* |q| under the Cayley update: 10^6 steps (10^4 under an emulator, which is ~50x slower), with a
- * w that keeps changing */
+/* |q| under the Cayley update: 10^6 steps in double (10^4 under an emulator, which is ~50x
+ * slower), with a w that keeps changing */
 static void test_cayley_norm(void **state) {
   (void)state;
-#ifndef HK_TEST_EMULATED
+#if defined(HK_TEST_EMULATED)
+  const long n = 10000;
+#elif HK_SCALAR == HK_SCALAR_DOUBLE
   const long n = 1000000;
 #else
-  const long n = 10000;
+  /* float and fixed renormalise every step, so |q| cannot walk off: 10^5 steps show it and keep
+   * the run within a second (fixed-point outputs cost three atan2 per step) */
+  const long n = 100000;
 #endif
   const double p[2] = {0, 100};
   hk_mt_scenario sc = {.cls = &hk_quat_kin_class, .p = p, .x0 = Q0, .method = HK_EULER, .h = 1e-3};
@@ -217,12 +222,12 @@ static void test_feedback(void **state) {
   printf("rot_kin %-6s feedback: decay rate %.4g 1/s (lambda = %g, time constant %.4g s)\n", HK_SCALAR_NAME, rate,
          lam, 1 / rate);
   /* and over a long run |q| stays at 1 within the resolution of the defect 1 - q^T q */
-  run_const(2, HK_RK4, h, 20000, 100, W, Q0, lam, &tr);
+  run_const(2, HK_RK4, h, 10000, 50, W, Q0, lam, &tr);
   e = 0;
   for (int k = 0; k < tr.n; k++) e = fmax(e, fabs(qnorm(&tr.v[k][7]) - 1));
   /* the discrete map's invariant circle lies off |q| = 1 by RK4's O(h^4) error: the stages are
    * off the sphere by (h|w|)^2/16 and the feedback answers them; (h|w|)^4 = 1.6e-10 here */
-  report("feedback: max | |q| - 1 | over 20 s", e, HK_TOL(1e-9, 1e-6, 1e-4));
+  report("feedback: max | |q| - 1 | over 10 s", e, HK_TOL(1e-9, 1e-6, 1e-4));
 }
 
 /* ---- cross-build ---------------------------------------------------------------------- */

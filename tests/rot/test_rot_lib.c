@@ -37,6 +37,13 @@ static void note_norm(const hk_real q[4]) {
   worst_norm = fmax(worst_norm, fabs(sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2] + d[3] * d[3]) - 1));
 }
 
+/* no saturation, division by zero or domain error since the last hk_num_reset */
+static void assert_clean(void) {
+  assert_int_equal(hk_num_counters.saturations, 0);
+  assert_int_equal(hk_num_counters.div_by_zero, 0);
+  assert_int_equal(hk_num_counters.domain, 0);
+}
+
 static void report(const char *what, double err, double tol) {
   printf("rot_lib %-6s %-34s max err %.3g (tol %.3g)\n", HK_SCALAR_NAME, what, err, tol);
   if (!(err <= tol)) fail_msg("%s: error %g above %g", what, err, tol);
@@ -129,9 +136,7 @@ static void test_reference_vectors(void **state) {
   rt_d(q, d, 4);
   report("170 deg: Shepperd -> p", rt_err(d, pl, 4), TOL_REF);
   report("|q| - 1 of the outputs above", worst_norm, TOL_NORM);
-  assert_int_equal(hk_num_counters.saturations, 0);
-  assert_int_equal(hk_num_counters.div_by_zero, 0);
-  assert_int_equal(hk_num_counters.domain, 0);
+  assert_clean();
 }
 
 /* Shepperd's four branches (largest of trace, r11, r22, r33), the 180-degree boundary cases and
@@ -164,8 +169,7 @@ static void test_shepperd_branches(void **state) {
   }
   report("Shepperd: 4 branches, 180 deg, ~pi", worst, TOL_REF);
   report("Shepperd: |q| - 1", wn, TOL_NORM);
-  assert_int_equal(hk_num_counters.saturations, 0);
-  assert_int_equal(hk_num_counters.div_by_zero, 0);
+  assert_clean();
 }
 
 /* Euler angles at and near the singularities: the extracted angles reproduce R */
@@ -198,8 +202,7 @@ static void test_euler_singular(void **state) {
     }
   report("rpy near pitch = +-pi/2 reproduces R", worst, TOL_RT);
   report("zyz near theta = 0, pi reproduces R", wz, TOL_RT);
-  assert_int_equal(hk_num_counters.saturations, 0);
-  assert_int_equal(hk_num_counters.div_by_zero, 0);
+  assert_clean();
 }
 
 static void test_random(void **state) {
@@ -227,11 +230,7 @@ static void test_random(void **state) {
     note_norm(r);
     hk_quat_to_rot(r, Rr);
     rt_d(Rr, d, 9);
-    for (int i = 0; i < 3; i++)
-      for (int j = 0; j < 3; j++) {
-        t[3 * i + j] = 0;
-        for (int k = 0; k < 3; k++) t[3 * i + j] += R1[3 * i + k] * R2[3 * k + j];
-      }
+    rt_mmul(R1, R2, t);
     e_comp = fmax(e_comp, rt_err(d, t, 9));
     /* the 3x3 product and transpose product against the same oracle */
     hk_real A[9], B[9];
@@ -280,21 +279,8 @@ static void test_random(void **state) {
     e_rpy = fmax(e_rpy, rt_err(d, t, 9));
     double z[3] = {pi * rt_uni(&g), 0.05 + (pi - 0.1) * (0.5 + 0.5 * rt_uni(&g)), pi * rt_uni(&g)};
     hk_zyz_to_rot(hk_from_double(z[0]), hk_from_double(z[1]), hk_from_double(z[2]), Ar);
-    double Zp[9], Zt[9], Zf[9];
-    /* Rz(psi) Ry(theta) Rz(phi) by the oracle: rt_rpy(phi about z) is not available, so build it */
-    double cz = cos(z[0]), sz = sin(z[0]), ct = cos(z[1]), st = sin(z[1]), cp = cos(z[2]), sp = sin(z[2]);
-    double Zphi[9] = {cz, -sz, 0, sz, cz, 0, 0, 0, 1}, Yth[9] = {ct, 0, st, 0, 1, 0, -st, 0, ct},
-           Zpsi[9] = {cp, -sp, 0, sp, cp, 0, 0, 0, 1};
-    for (int i = 0; i < 3; i++)
-      for (int j = 0; j < 3; j++) {
-        Zt[3 * i + j] = 0;
-        for (int k = 0; k < 3; k++) Zt[3 * i + j] += Yth[3 * i + k] * Zphi[3 * k + j];
-      }
-    for (int i = 0; i < 3; i++)
-      for (int j = 0; j < 3; j++) {
-        Zf[3 * i + j] = 0;
-        for (int k = 0; k < 3; k++) Zf[3 * i + j] += Zpsi[3 * i + k] * Zt[3 * k + j];
-      }
+    double Zp[9], Zf[9];
+    rt_zyz(z[0], z[1], z[2], Zf);
     rt_d(Ar, Zp, 9);
     e_zyz = fmax(e_zyz, rt_err(Zp, Zf, 9));
     rt_r(Zf, Ar, 9);
@@ -388,9 +374,7 @@ static void test_random(void **state) {
   report("cay(a) = rot(a/|a|, 2 atan(|a|/2))", e_cay, TOL_RT);
   report("Cayley step vs closed form", e_step, TOL_RT);
   report("|q| - 1 of every quaternion output", worst_norm, TOL_NORM);
-  assert_int_equal(hk_num_counters.saturations, 0);
-  assert_int_equal(hk_num_counters.div_by_zero, 0);
-  assert_int_equal(hk_num_counters.domain, 0);
+  assert_clean();
 }
 
 /* ranges: a zero axis gives the identity; big and tiny vectors keep their norm (no overflow in
@@ -437,8 +421,7 @@ static void test_ranges(void **state) {
   }
   report("rotvec from 1e-6 to pi - 1e-4", worst, TOL_RT);
   report("|q| - 1 (range cases)", worst_norm, TOL_NORM);
-  assert_int_equal(hk_num_counters.saturations, 0);
-  assert_int_equal(hk_num_counters.div_by_zero, 0);
+  assert_clean();
 }
 
 int main(void) {
