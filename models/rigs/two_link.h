@@ -19,8 +19,8 @@
  *                          (Denavit-Hartenberg frames, 3-vectors, general a, alpha, d per link;
  *                          loops bounded by HK_TWO_LINK_N, no recursion) and the forward dynamics
  *                          of Walker-Orin: M's columns RNE(q, 0, e_j) without gravity, the bias
- *                          C q' + g = RNE(q, q', 0), then the closed-form 2x2 inverse: N + 1 = 3 RNE passes per
- *                          derivative, the general reference for the closed form.
+ *                          C q' + g = RNE(q, q', 0), then the closed-form 2x2 inverse: N + 1 = 3
+ *                          RNE passes per derivative, the general reference for the closed form.
  * The tests check that the two agree (tau and q'' to round-off), M' - 2C is skew, dE/dt = tau.q'.
  *
  * Inputs tau_1, tau_2 [N m]. Outputs (none feeds through): q_1, q_2 [rad, in turns, scale HK_TURN],
@@ -30,8 +30,8 @@
  * Per-unit inside (every build the same): inertias in J_b = sqrt(a_1 a_3) (the closed form's
  * M/J_b is O(1) and so is its determinant), torques as tau/J_b [1/s^2]; the RNE in lengths of
  * l_b = L_1, masses m_b = J_b/l_b^2 (so its torques are tau/J_b too) and accelerations in l_b/s^2.
- * At nominal, |q'| <= 20 rad/s and |tau| <= 10 N m keep every intermediate below ~2000 (the RNE's
- * forces m w^2 r) in the fixed build's +-32767.
+ * At nominal, |q'| <= 20 rad/s and |tau| <= 10 N m keep every intermediate below ~3000 (the RNE's
+ * forces m w^2 r, link 2 turning at |q_1' + q_2'| <= 40 rad/s) in the fixed build's +-32767.
  * Stored energy E = q'^T M q'/2 + U, U = (m_1 L_c1 + m_2 L_1) g sin q_1 + m_2 L_c2 g sin(q_1 + q_2)
  * (8.80): dE/dt = tau.q' - b_1 q_1'^2 - b_2 q_2'^2 ((8.73) with friction).
  * Linearisation hanging down (q = (-pi/2, 0)): M_0 dq'' + K dq = 0, K = [[G_1 + G_2, G_2], [G_2, G_2]],
@@ -116,30 +116,36 @@ static inline void hk_two_link_solve(hk_real m11, hk_real m12, hk_real m22, hk_r
   qdd[1] = hk_div(hk_msub(hk_mul(m11, r[1]), m12, r[0]), det);
 }
 
-/** Closed-form right side r = tau/J_b - B q' - C q' - g and mass matrix at (q, q'), q in turns. */
-static inline void hk_two_link_cf_terms(const hk_two_link *p, const hk_real *x, const hk_real *u, hk_real *m,
-                                        hk_real *r, hk_real *c2out) {
+/** Closed-form mass matrix M/J_b (row-major) and bias (C q' + g)/J_b at x = (q [turns], q'). */
+static inline void hk_two_link_cf_bias(const hk_two_link *p, const hk_real *x, hk_real *m, hk_real *nb,
+                                       hk_real *c2out) {
   hk_real q2 = hk_mul(HK_TWO_LINK_TURN, x[1]), q12 = hk_mul(HK_TWO_LINK_TURN, hk_add(x[0], x[1]));
   hk_real c1 = hk_cos(hk_mul(HK_TWO_LINK_TURN, x[0])), c2 = hk_cos(q2), s2 = hk_sin(q2), c12 = hk_cos(q12);
   hk_real cm[4];
   hk_two_link_mass(p, c2, m);
   hk_two_link_coriolis(p, s2, x + 2, cm);
   hk_real gg2 = hk_mul(p->g2, c12), gg1 = hk_madd(gg2, p->g1, c1);
-  hk_real n0 = hk_madd(hk_mul(cm[0], x[2]), cm[1], x[3]), n1 = hk_mul(cm[2], x[2]);
-  r[0] = hk_sub(hk_msub(hk_mul(p->c_tau, u[0]), p->b1, x[2]), hk_add(n0, gg1));
-  r[1] = hk_sub(hk_msub(hk_mul(p->c_tau, u[1]), p->b2, x[3]), hk_add(n1, gg2));
+  nb[0] = hk_add(hk_madd(hk_mul(cm[0], x[2]), cm[1], x[3]), gg1);
+  nb[1] = hk_madd(gg2, cm[2], x[2]);
   *c2out = c2;
+}
+
+/** Closed-form right side r = tau/J_b - B q' - C q' - g and mass matrix at (q, q'), q in turns. */
+static inline void hk_two_link_cf_terms(const hk_two_link *p, const hk_real *x, const hk_real *u, hk_real *m,
+                                        hk_real *r, hk_real *c2out) {
+  hk_real nb[2];
+  hk_two_link_cf_bias(p, x, m, nb, c2out);
+  r[0] = hk_sub(hk_msub(hk_mul(p->c_tau, u[0]), p->b1, x[2]), nb[0]);
+  r[1] = hk_sub(hk_msub(hk_mul(p->c_tau, u[1]), p->b2, x[3]), nb[1]);
 }
 
 /** Closed-form inverse dynamics: tau/J_b = M q'' + C q' + g (no friction), q in turns. */
 static inline void hk_two_link_tau_cf(const hk_two_link *p, const hk_real *q, const hk_real *qd,
                                       const hk_real *qdd, hk_real *tau) {
-  hk_real x[4] = {q[0], q[1], qd[0], qd[1]}, zero[2] = {HK_R(0), HK_R(0)}, m[4], r[2], c2;
-  hk_two_link b = *p;
-  b.c_tau = HK_R(0), b.b1 = HK_R(0), b.b2 = HK_R(0);
-  hk_two_link_cf_terms(&b, x, zero, m, r, &c2); /* r = -(C q' + g) */
-  tau[0] = hk_sub(hk_madd(hk_mul(m[0], qdd[0]), m[1], qdd[1]), r[0]);
-  tau[1] = hk_sub(hk_madd(hk_mul(m[2], qdd[0]), m[3], qdd[1]), r[1]);
+  hk_real x[4] = {q[0], q[1], qd[0], qd[1]}, m[4], nb[2], c2;
+  hk_two_link_cf_bias(p, x, m, nb, &c2);
+  tau[0] = hk_add(hk_madd(hk_mul(m[0], qdd[0]), m[1], qdd[1]), nb[0]);
+  tau[1] = hk_add(hk_madd(hk_mul(m[2], qdd[0]), m[3], qdd[1]), nb[1]);
 }
 
 /* ---- recursive Newton-Euler (7.395)-(7.402) ---- */

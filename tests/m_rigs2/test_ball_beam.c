@@ -54,11 +54,14 @@ static void test_derivations(void **state) {
     double s[4] = {0.5 * rn[0], 0.2 * rn[1], 3 * rn[2], 1.2 * rn[3]}, t = 0.5 * rn[4], a[2];
     model_acc(&b, s, t, a);
     double th = s[0], x = s[1], w = s[2], v = s[3], tdd = a[0], xdd = a[1];
-    double ne1l = (j1 + m * x * x) * tdd, ne1r = t - b1 * w + m * g * x * cos(th) - 2 * m * x * w * v - m * w * w * x * r;
+    /* (7.133)-(7.134) */
+    double ne1l = (j1 + m * x * x) * tdd;
+    double ne1r = t - b1 * w + m * g * x * cos(th) - 2 * m * x * w * v - m * w * w * x * r;
     double ne2l = (j2 + m * r * r) * tdd + (j2 + m * r * r) / r * xdd, ne2r = m * r * x * w * w + r * m * g * sin(th);
     /* (8.34)-(8.35) */
     double m11 = j1 + j2 + m * (x * x + r * r), m12 = (j2 + m * r * r) / r, m22 = m + j2 / (r * r);
-    double b1r = -2 * m * x * v * w + m * g * (r * sin(th) + x * cos(th)) + t - b1 * w, b2r = m * w * w * x + m * g * sin(th);
+    double b1r = -2 * m * x * v * w + m * g * (r * sin(th) + x * cos(th)) + t - b1 * w;
+    double b2r = m * w * w * x + m * g * sin(th);
     double la1 = m11 * tdd + m12 * xdd, la2 = m12 * tdd + m22 * xdd;
     /* (7.271): Kane's first row */
     double ka1 = (j1 + j2 + m * (x * x + r * r)) * tdd + (j2 + m * r * r) / r * xdd + 2 * m * x * v * w;
