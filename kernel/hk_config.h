@@ -17,7 +17,7 @@
 #endif
 #ifndef HK_MAX_DSTATES
 /** Integer discrete states of one system. */
-#define HK_MAX_DSTATES 16
+#define HK_MAX_DSTATES 32
 #endif
 #ifndef HK_MAX_SIGNALS
 /** Model outputs plus external inputs plus constants of one system. */

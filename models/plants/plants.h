@@ -16,6 +16,12 @@ extern const hk_plant hk_plant_induction_drive;
 extern const hk_plant hk_plant_valve_motor;
 /** The crane circuit: single-rod cylinder holding a load through a balance valve. */
 extern const hk_plant hk_plant_cylinder_balance;
+/** The inverted pendulum on a cart driven by a DC motor. */
+extern const hk_plant hk_plant_cart_pendulum;
+/** The Furuta pendulum. */
+extern const hk_plant hk_plant_furuta;
+/** The satellite in a circular orbit with the gravity-gradient torque. */
+extern const hk_plant hk_plant_satellite;
 /** The valve_motor's nominal parameters (SI), in each model's table order. */
 extern const double hk_valve_motor_p_sv[4], hk_valve_motor_p_valve[9], hk_valve_motor_p_motor[10],
     hk_valve_motor_p_fric[6];

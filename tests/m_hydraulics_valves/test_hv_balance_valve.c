@@ -65,7 +65,7 @@ static void test_check_path(void **state) {
   /* the path switch at p_1 = p_2 with the spool piloted open (p_p = 620 bar, opening 1/3):
    * continuous through zero, both sides on their laminar slopes (at most C_l = 9.515e-10
    * m^3/(s Pa) of a 1e-5 m^2 opening, (4.5)) */
-  double ya[2], yb[2], yc[2];
+  double ya[3], yb[3], yc[3];
   at(&v, 10e5 + 1e3, 10e5, 620e5, ya), at(&v, 10e5, 10e5, 620e5, yb), at(&v, 10e5 - 1e3, 10e5, 620e5, yc);
   printf("H7 at p_1 = p_2 (spool open %.3f): q %.3g, %.3g, %.3g m^3/s at dp = +1000, 0, -1000 Pa\n", yb[1], ya[0], yb[0],
          yc[0]);

@@ -22,7 +22,10 @@
 #include "hk_test.h"
 #include "plants/plants.h"
 
+#include "ref/plant_cart_pendulum.h"
+#include "ref/plant_furuta.h"
 #include "ref/plant_induction_drive.h"
+#include "ref/plant_satellite.h"
 #include "ref/plant_servo.h"
 
 static hk_system sys;
@@ -234,6 +237,34 @@ static void test_induction_drive_builds(void **state) {
   check_plant("plant_induction_drive", cols, 5, ref_plant_induction_drive, 5e-4);
 }
 
+/* the rigs swing about the hanging position, where the pendulum angle wraps (+-pi): compare the
+ * rates and the cart or arm, which are continuous. Not the current: with the motor off it is only
+ * the back-EMF's 0.5 % of its base U_n/R_a (0.05 A of 9.2 A), which fixed point resolves to
+ * 1.4e-4 A, 3e-3 of that run's own full scale (the rigs' tests check it driven, tests/m_rigs). */
+static void test_cart_pendulum_builds(void **state) {
+  (void)state;
+  static const char *const cols[] = {"x", "v", "w"};
+  record_plant(&hk_plant_cart_pendulum, cols, 3, 2.0);
+  check_plant("plant_cart_pendulum", cols, 3, ref_plant_cart_pendulum, 1e-4);
+}
+
+static void test_furuta_builds(void **state) {
+  (void)state;
+  static const char *const cols[] = {"th1", "w1", "w2"};
+  record_plant(&hk_plant_furuta, cols, 3, 2.0);
+  check_plant("plant_furuta", cols, 3, ref_plant_furuta, 1e-4);
+}
+
+#if HK_SCALAR != HK_SCALAR_FIXED
+/* half an orbit (3000 s, 30000 RK4 steps, most of a pitch libration period) */
+static void test_satellite_builds(void **state) {
+  (void)state;
+  static const char *const cols[] = {"q0", "q1", "q2", "q3", "w1", "w2", "w3"};
+  record_plant(&hk_plant_satellite, cols, 7, 3000.0);
+  check_plant("plant_satellite", cols, 7, ref_plant_satellite, 1e-4);
+}
+#endif
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_every_plant_runs),
@@ -244,6 +275,11 @@ int main(void) {
       cmocka_unit_test(test_induction_drive_balance),
       cmocka_unit_test(test_servo_builds),
       cmocka_unit_test(test_induction_drive_builds),
+      cmocka_unit_test(test_cart_pendulum_builds),
+      cmocka_unit_test(test_furuta_builds),
+#if HK_SCALAR != HK_SCALAR_FIXED
+      cmocka_unit_test(test_satellite_builds),
+#endif
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

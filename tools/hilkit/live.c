@@ -44,8 +44,8 @@ void hk_live_usage(FILE *f) {
           "                     P+PARAM param_request_t, P+PARAM_ACK param_ack_t\n"
           "  --pace MODE        realtime (default), afap (as fast as possible) or lockstep\n"
           "                     (each period waits for the command naming its step)\n"
-          "  --io-rate HZ       I/O rate (default 1000); the period must be a whole number of\n"
-          "                     steps h\n"
+          "  --io-rate HZ       I/O rate (default 1000, or 1/h for a step longer than 1 ms); the\n"
+          "                     period must be a whole number of steps h\n"
           "  --speed X          real time: simulated seconds per wall second (default 1)\n"
           "  --timeout S        lockstep: wait per period for the command (default 1); realtime\n"
           "                     and afap: seconds without a command before the inputs take\n"
@@ -163,7 +163,7 @@ int hk_live_run(const hk_plant *p, hk_system *s, const char *method, double t_en
   c.px.dma_latency = 1;
   c.px.catchup_max = 2;
   hk_live_prefix(p->name, c.port.prefix, sizeof c.port.prefix);
-  double rate = 1000, status_rate = 10, timeout = -1, v;
+  double rate = -1, status_rate = 10, timeout = -1, v; /* rate -1: 1000 Hz, or 1/h if h is longer */
   int mlock = 1;
 #ifdef HK_HAVE_CAN_GLUE
   int can = 0;
@@ -314,6 +314,7 @@ int hk_live_run(const hk_plant *p, hk_system *s, const char *method, double t_en
   }
 #endif
   c.px.lock_memory = mlock;
+  if (rate < 0) rate = s->h > 1e-3 ? 1.0 / s->h : 1000.0; /* a slow plant (satellite): a period a step */
   c.px.period = 1.0 / rate;
   double spp = c.px.period / s->h;
   if (fabs(spp - floor(spp + 0.5)) > 1e-9 * spp || floor(spp + 0.5) < 1) {

@@ -58,6 +58,8 @@ static void usage(FILE *f) {
           "  --out FILE   CSV file (default: standard output)\n"
           "  --set M.P=V  set parameter P of model M to V (SI) before the run; repeatable\n"
           "               (hilkit describe PLANT lists the parameters, ranges and values)\n"
+          "  --init M.X=V initial value of state X of model M (SI), e.g. --init furuta.th2=0.05\n"
+          "               to start the pendulum 0.05 rad from upright; repeatable\n"
           "\n");
   hk_live_usage(f);
 #ifdef HK_HAVE_CAN_MAP
@@ -303,9 +305,9 @@ static int cmd_run(int argc, char **argv) {
   char *live[MAX_LIVE];
   static char on[] = "on";
   int nlive = 0, csv_opt = 0;
-  const char *set_name[MAX_SET];
-  double set_val[MAX_SET];
-  int nset = 0;
+  const char *set_name[MAX_SET], *init_name[MAX_SET];
+  double set_val[MAX_SET], init_val[MAX_SET];
+  int nset = 0, ninit = 0;
   for (int i = 1; i < argc; i++) {
     const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
     if (hk_live_is_option(a)) {
@@ -364,6 +366,13 @@ static int cmd_run(int argc, char **argv) {
         return 2;
       }
       set_name[nset++] = v;
+    } else if (!strcmp(a, "--init")) {
+      const char *eq = strchr(v, '=');
+      if (!eq || eq == v || ninit == MAX_SET || parse_double(eq + 1, &init_val[ninit])) {
+        fprintf(stderr, "hilkit run: --init %s: expected MODEL.STATE=VALUE (SI units; at most %d)\n", v, MAX_SET);
+        return 2;
+      }
+      init_name[ninit++] = v;
     } else {
       fprintf(stderr, "hilkit run: unknown option %s (see hilkit --help)\n", a);
       return 2;
@@ -389,6 +398,19 @@ static int cmd_run(int argc, char **argv) {
     st = hk_sys_set_param(&sys, pi, set_val[k]);
     if (st != HK_OK) {
       fprintf(stderr, "hilkit run: --set %s: %s\n", set_name[k], sys.msg.text);
+      return 2;
+    }
+  }
+  for (int k = 0; k < ninit; k++) {
+    char name[HK_MAX_NAME];
+    size_t len = (size_t)(strchr(init_name[k], '=') - init_name[k]);
+    if (len >= sizeof name) len = sizeof name - 1;
+    memcpy(name, init_name[k], len);
+    name[len] = 0;
+    st = hk_sys_set_initial(&sys, name, init_val[k]);
+    if (st != HK_OK) {
+      fprintf(stderr, "hilkit run: --init %s: %s (hilkit describe %s lists the states)\n", init_name[k], sys.msg.text,
+              p->name);
       return 2;
     }
   }
