@@ -9,3 +9,5 @@ endforeach()
 
 # satellite_gg linearised about the gravity-gradient equilibrium (Eigen, host double)
 hk_add_eigen_test(m_att_satellite_eig SOURCES test_att_satellite_eig.cpp)
+# rigid_body linearised about steady spins (Eigen, host double)
+hk_add_eigen_test(m_att_rigid_body_eig SOURCES test_att_rigid_body_eig.cpp)
