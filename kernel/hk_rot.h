@@ -135,9 +135,10 @@ void hk_quat_kin_ref(const hk_real q[4], const hk_real w_a[3], hk_real dq[4]);
 /** One implicit-midpoint step of q' = 1/2 q (x) (0, w) with w held over the step h (14.134): the
  *  Cayley map q := q (x) ((1 - |c|^2), 2c)/(1 + |c|^2), c = h w/4 (catalogue §2.7), orthogonal, so
  *  |q| is kept in exact arithmetic without projection or iteration. Double: nothing else (|q|
- *  drifts only by round-off). Float and fixed: followed by hk_quat_normalize, since their
- *  round-off per step (6e-8, 1.5e-5) would otherwise random-walk |q| away from 1. Fixed: h is an
- *  hk_real (quantised to 1.5e-5); use hk_quat_cayley_step_c for small steps. */
+ *  drifts only by round-off). Float and fixed: followed by the radial Newton factor
+ *  (3 - q^T q)/2 for 1/|q| (catalogue §2.4), since their round-off per step (6e-8, 1.5e-5) would
+ *  otherwise walk |q| away from 1. Fixed: h is an hk_real (quantised to 1.5e-5); use
+ *  hk_quat_cayley_step_c or _acc for small steps. */
 void hk_quat_cayley_step(hk_real q[4], const hk_real w[3], hk_real h);
 /** hk_quat_cayley_step with the step as a step-scaled coefficient (hk_coef_of(h) at init, h < 1 s
  *  in fixed point): the fixed build forms q + h q' in the Q31.32 accumulator and renormalises,

@@ -10,8 +10,8 @@
  *     |q| is kept to round-off without projection or iteration, whatever method the system runs.
  *     The step is the model's update (after each accepted step, with the input of that step and
  *     the system step given by set_step); derivs are zero, so the integrator leaves q alone.
- *     Double: nothing else; float renormalises after the step (its round-off per step would
- *     otherwise random-walk |q|). Fixed point: the update cannot reach the kernel's Q31.32
+ *     Double: nothing else; float renormalises radially after the step (its round-off per step
+ *     would otherwise walk |q| away from 1). Fixed point: the update cannot reach the kernel's Q31.32
  *     accumulator, so it keeps the quaternion's low 16 bits itself in the discrete states
  *     d = (eta_lo, eps1_lo, eps2_lo, eps3_lo) (0 in the floating builds) and steps in Q31.32
  *     (hk_quat_cayley_step_acc), renormalising radially; without them the Q15.16 rounding of
