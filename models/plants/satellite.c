@@ -11,7 +11,7 @@
  * Not shorter, for the float build: the floating builds add each step's increment h q' to q
  * itself, and near |q| = 1 a float ulp is 6e-8; at h = 0.1 s the increments (~3e-6) lose 2e-4
  * of full scale over 3000 s against double, at 0.5 s 1e-5 (tests/plants). Fixed point: the derivatives
- * scale with w0 and Q15.16 resolves 1.5e-5 absolute, so satellite_gg refuses w0 below 0.01 rad/s
+ * scale with w0 and Q15.16 resolves 1.5e-5 absolute, so satellite_gg refuses w0 below 0.2 rad/s
  * there; the plant declares no fixed-point method.
  */
 #include "attitude/satellite_gg.h"
@@ -50,4 +50,4 @@ const hk_plant hk_plant_satellite = {
     6000.0,
     build,
     defaults,
-    "the LEO orbit rate w0 = 1.1e-3 rad/s is below what Q15.16 resolves (satellite_gg refuses w0 < 0.01 rad/s)"};
+    "the LEO orbit rate w0 = 1.1e-3 rad/s is below what Q15.16 resolves (satellite_gg refuses w0 < 0.2 rad/s)"};

@@ -70,11 +70,19 @@ static void report(const char *what, const hs_case *c, const hs_trace *a, const 
   printf("%-16s %-34s %s: max err %.3g of full scale (%s)\n", c->plant->name, what, HK_SCALAR_NAME, e, c->cols[col]);
 }
 
-static void accuracy(const hs_case *c, const char *fine_id, const double *fine) {
+/* one plant: the default run against the fine reference (1 %) and the double build's default
+ * run (float 1e-4), free of period-2 oscillation; then RK4 at the same step, unstable */
+static hs_trace dflt;
+static void plant(const hs_case *c, const char *fine_id, const double *fine, const char *dflt_id,
+                  const double *dref) {
   /* the fine reference: RK4 at 1e-5 s (host double: re-run, compared with the committed copy) */
 #if HK_SCALAR == HK_SCALAR_DOUBLE && !defined(HK_TEST_EMULATED)
   assert_true(hs_run(c, &sys, HK_RK4, 1e-5, &ref));
-  if (regen(fine_id, &ref)) return;
+  if (regen(fine_id, &ref)) {
+    assert_true(hs_run(c, &sys, c->plant->method, c->plant->h, &dflt));
+    regen(dflt_id, &dflt);
+    return;
+  }
   load(fine, &run);
   report("committed fine ref vs re-run", c, &run, &ref);
   assert_true(hs_err(&run, &ref, NULL) <= 1e-9);
@@ -83,68 +91,49 @@ static void accuracy(const hs_case *c, const char *fine_id, const double *fine) 
   report("rosenbrock2 1e-5 vs rk4 1e-5", c, &run, &ref);
   assert_true(hs_err(&run, &ref, NULL) <= 1e-3);
 #else
-  (void)fine_id;
+  (void)fine_id, (void)dflt_id, (void)regen;
   load(fine, &ref);
 #endif
-  assert_true(hs_run(c, &sys, c->plant->method, c->plant->h, &run));
-  report("default vs fine reference", c, &run, &ref);
-  assert_int_equal(run.guard_trips, 0);
-  assert_int_equal(run.saturations, 0);
-  assert_true(hs_err(&run, &ref, NULL) <= 0.01);
-}
-
-static void test_accuracy_valve_motor(void **state) {
-  (void)state;
-  accuracy(&hs_valve_motor, "hyd_fine_valve_motor", ref_hyd_fine_valve_motor);
-}
-
-static void test_accuracy_cylinder_balance(void **state) {
-  (void)state;
-  accuracy(&hs_cylinder_balance, "hyd_fine_cylinder_balance", ref_hyd_fine_cylinder_balance);
-}
-
-/* RK4 at the default step: diverges (valve_motor) or oscillates with period 2 (cylinder_balance);
- * rosenbrock2 at the same step does neither */
-static void test_stiffness(void **state) {
-  (void)state;
-  const hs_case *cs[] = {&hs_valve_motor, &hs_cylinder_balance};
-  for (int i = 0; i < 2; i++) {
-    const hs_case *c = cs[i];
-    double h = c->plant->h;
-    assert_true(hs_run(c, &sys, HK_ROSENBROCK2, h, &ref));
-    int ok = hs_run(c, &sys, HK_RK4, h, &run);
-    printf("%-16s rk4 at h = %g: %s", c->plant->name, h, ok ? "completed" : "stopped");
-    if (!ok) {
-      char nm[48] = "";
-      if (sys.st.fault_state >= 0) hk_sys_state_name(&sys, sys.st.fault_state, nm, sizeof nm);
-      printf(" at t = %.4f s by the guard (%u trip, state %s left its range)", run.t_fail, run.guard_trips, nm);
-    }
-    printf("; longest alternating run of %s: rk4 %ld steps, rosenbrock2 %ld\n", c->cols[c->chat], ok ? run.alt_max : -1L,
-           ref.alt_max);
-    assert_true(ref.alt_max <= 5);
-    if (c == &hs_valve_motor) {
-      assert_false(ok);
-      assert_true(run.guard_trips > 0);
-    } else {
-      /* bounded by the orifice's saturation, but unstable: a period-2 oscillation for >= 0.1 s */
-      assert_true(!ok || run.alt_max >= 1000);
-    }
+  /* the default method and step */
+  assert_true(hs_run(c, &sys, c->plant->method, c->plant->h, &dflt));
+  report("default vs fine reference", c, &dflt, &ref);
+  assert_int_equal(dflt.guard_trips, 0);
+  assert_int_equal(dflt.saturations, 0);
+  assert_true(hs_err(&dflt, &ref, NULL) <= 0.01);
+  load(dref, &run);
+  report("default vs double build", c, &dflt, &run);
+  assert_true(hs_err(&dflt, &run, NULL) <= HK_TOL(1e-9, 1e-4, 0));
+  /* RK4 at the same step: diverges (valve_motor) or oscillates with period 2 (cylinder_balance) */
+  double h = c->plant->h;
+  int ok = hs_run(c, &sys, HK_RK4, h, &run);
+  printf("%-16s rk4 at h = %g: %s", c->plant->name, h, ok ? "completed" : "stopped");
+  if (!ok) {
+    char nm[48] = "";
+    if (sys.st.fault_state >= 0) hk_sys_state_name(&sys, sys.st.fault_state, nm, sizeof nm);
+    printf(" at t = %.4f s by the guard (%u trip, state %s left its range)", run.t_fail, run.guard_trips, nm);
+  }
+  printf("; longest alternating run of %s: rk4 %ld steps, %s %ld\n", c->cols[c->chat], ok ? run.alt_max : -1L,
+         hk_method_name(c->plant->method), dflt.alt_max);
+  assert_true(dflt.alt_max <= 5);
+  if (c == &hs_valve_motor) {
+    assert_false(ok);
+    assert_true(run.guard_trips > 0);
+  } else {
+    /* bounded by the orifice's saturation, but unstable: a period-2 oscillation for >= 0.1 s */
+    assert_true(!ok || run.alt_max >= 1000);
   }
 }
 
-/* float against the double build's default run (committed) */
-static void builds(const hs_case *c, const char *id, const double *dref) {
-  assert_true(hs_run(c, &sys, c->plant->method, c->plant->h, &run));
-  if (regen(id, &run)) return;
-  load(dref, &ref);
-  report("default vs double build", c, &run, &ref);
-  assert_true(hs_err(&run, &ref, NULL) <= HK_TOL(1e-9, 1e-4, 0));
+static void test_valve_motor(void **state) {
+  (void)state;
+  plant(&hs_valve_motor, "hyd_fine_valve_motor", ref_hyd_fine_valve_motor, "hyd_default_valve_motor",
+        ref_hyd_default_valve_motor);
 }
 
-static void test_builds(void **state) {
+static void test_cylinder_balance(void **state) {
   (void)state;
-  builds(&hs_valve_motor, "hyd_default_valve_motor", ref_hyd_default_valve_motor);
-  builds(&hs_cylinder_balance, "hyd_default_cylinder_balance", ref_hyd_default_cylinder_balance);
+  plant(&hs_cylinder_balance, "hyd_fine_cylinder_balance", ref_hyd_fine_cylinder_balance,
+        "hyd_default_cylinder_balance", ref_hyd_default_cylinder_balance);
 }
 #endif
 
@@ -170,10 +159,8 @@ static void test_fixed_refused(void **state) {
 int main(void) {
   const struct CMUnitTest tests[] = {
 #if HK_SCALAR != HK_SCALAR_FIXED
-      cmocka_unit_test(test_accuracy_valve_motor),
-      cmocka_unit_test(test_accuracy_cylinder_balance),
-      cmocka_unit_test(test_stiffness),
-      cmocka_unit_test(test_builds),
+      cmocka_unit_test(test_valve_motor),
+      cmocka_unit_test(test_cylinder_balance),
 #endif
       cmocka_unit_test(test_fixed_refused),
   };
