@@ -25,6 +25,9 @@
 #include <string.h>
 
 #include "compose.h"
+#ifdef HK_HAVE_REPLAY
+int hk_replay_main(int argc, char **argv);
+#endif
 #include "live.h"
 #ifdef HK_HAVE_CAN_MAP
 #include "dbc.h"
@@ -46,6 +49,11 @@ static void usage(FILE *f) {
           "                               unit, SI range, nominal and value in force\n"
           "  hilkit compose PLANT         write the plant's compile-time composed step (C header)\n"
           "                               [--name NAME] [--out FILE]\n"
+#ifdef HK_HAVE_REPLAY
+          "  hilkit replay COMMAND LOG    inspect, export, plot, re-publish or re-simulate a\n"
+          "                               recorded run (hilkit replay --help)\n"
+#endif
+
           "  hilkit --help                this text\n"
           "\n"
           "run options:\n"
@@ -502,6 +510,10 @@ int main(int argc, char **argv) {
     usage(argc < 2 ? stderr : stdout);
     return argc < 2 ? 2 : 0;
   }
+#ifdef HK_HAVE_REPLAY
+  /* its own usage and per-command help */
+  if (!strcmp(argv[1], "replay")) return hk_replay_main(argc - 2, argv + 2);
+#endif
   /* hilkit CMD --help: the same text for every command */
   for (int i = 2; i < argc; i++)
     if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
