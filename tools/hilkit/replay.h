@@ -32,7 +32,8 @@ typedef struct hk_rlog_ev {
   const uint8_t *data; /**< payload, valid until the next call */
   uint32_t len;        /**< payload bytes */
   uint32_t can_id;     /**< candump only */
-  uint8_t fd, fd_flags; /**< candump only */
+  uint8_t fd, fd_flags; /**< candump only: fd_flags 1 = BRS, 2 = ESI (candump's nibble) */
+  uint8_t dlc;         /**< candump only: a remote request's DLC (len is 0 then) */
   uint64_t offset;     /**< file offset of the record's first byte */
 } hk_rlog_ev;
 
@@ -46,9 +47,15 @@ typedef struct hk_rlog {
   uint64_t resyncs;        /**< damaged places skipped */
   uint64_t oversize;       /**< records skipped for a payload beyond HK_RLOG_MAX_DATA */
   int truncated;           /**< 1: the file ends inside a record */
+  int64_t first_damage;    /**< file offset of the first damaged place, -1 if none */
+  uint64_t bad_lines;      /**< candump: lines refused (each also counts as a resync) */
+  uint64_t ignored_lines;  /**< candump: lines not starting with "(" (as canplayer: not errors) */
+  uint64_t line_no;        /**< candump: lines read */
+  int last_cause;          /**< candump: hk_cd_cause of the last refused line */
   char channel[HK_RLOG_MAX_CHANNEL + 1];
   uint8_t data[HK_RLOG_MAX_DATA];
   char line[512];          /**< candump */
+  char iobuf[1 << 16];     /**< the FILE's buffer (setvbuf), so reading never allocates */
 } hk_rlog;
 
 /** Open path and detect its kind; 0 on success, else -1 with a message in err. An empty file
@@ -60,6 +67,12 @@ int hk_rlog_next(hk_rlog *r, hk_rlog_ev *ev);
 int hk_rlog_seek(hk_rlog *r, uint64_t offset);
 /** Close the file. */
 void hk_rlog_close(hk_rlog *r);
+/** "lcm" or "candump". */
+const char *hk_rlog_kind_name(hk_rlog_kind k);
+/** 1 when the reader met damage (skipped bytes, bad lines or a truncated record). */
+int hk_rlog_damaged(const hk_rlog *r);
+/** One line of reader statistics ("reader: N events, S bytes skipped in R places, ..."). */
+void hk_rlog_print_stats(const hk_rlog *r, FILE *f);
 
 /* ---- the subcommands (argv after "hilkit replay CMD") ---------------------------------- */
 
