@@ -10,11 +10,12 @@
 # missing (sudo only when not root). cantools==HK_CANTOOLS_VERSION comes from PyPI too (pure
 # Python; Debian has none). Nothing is done when the environment already imports the pinned
 # versions; an environment that has some of them gets only the missing ones.
+# matplotlib, plotly and mcap are for hilkit replay plot/report/mcap (tools/replay/hk_replay.py).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 HK_LCM_PY_VERSION=1.5.3
 HK_CANTOOLS_VERSION=45.1.0
-pins="lcm==$HK_LCM_PY_VERSION cantools==$HK_CANTOOLS_VERSION"
+pins="lcm==$HK_LCM_PY_VERSION cantools==$HK_CANTOOLS_VERSION matplotlib==3.11.2 plotly==7.1.0 mcap==1.6.0"
 dir=${1:-${HK_PYENV:-$PWD/build/pyenv}}
 py=$dir/bin/python
 # has PIN: the environment imports the package at exactly the pinned version
