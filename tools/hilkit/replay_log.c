@@ -52,9 +52,13 @@ void hk_rlog_print_stats(const hk_rlog *r, FILE *f) {
   fprintf(f, "reader: %s log, %llu events, %llu bytes skipped in %llu places", hk_rlog_kind_name(r->kind),
           (unsigned long long)r->events, (unsigned long long)r->skipped_bytes,
           (unsigned long long)r->resyncs);
-  if (r->kind == HK_RLOG_CANDUMP)
+  if (r->kind == HK_RLOG_CANDUMP) {
     fprintf(f, ", %llu bad lines, %llu ignored lines", (unsigned long long)r->bad_lines,
             (unsigned long long)r->ignored_lines);
+#ifdef HK_HAVE_CANDUMP
+    if (r->bad_lines) fprintf(f, " (the last bad one: %s)", hk_cd_cause_name(r->last_cause));
+#endif
+  }
   else
     fprintf(f, ", %llu oversize records", (unsigned long long)r->oversize);
   fprintf(f, ", truncated: %s", r->truncated ? "yes" : "no");

@@ -5,9 +5,11 @@
  *
  * Names: scalar fields by name ("step", "t", "tet_mean_ns"), arrays by index ("in_value.0");
  * outputs_t.value and command_t.value by the run's DESC names when known (hk_rtype_desc:
- * "value.theta_enc"), else by index ("value.0"). Strings are not values: flattening skips
- * them (run_info_t's names are in its parameter columns: "param.motor.R_a"). Only the used
- * entries of a fixed array are flattened (value[0 .. n-1]). Desktop tool: allocates in decode. */
+ * "value.theta_enc"), else by index ("value.0"); run_info_t's parameters and inputs by their
+ * names ("param.motor.R_a", "in.u_a"); port_status_t's counters by its names list. String
+ * fields come as strings (hk_rtype_flat.str). Only the used entries of a fixed array are
+ * flattened (value[0 .. n-1]). int64 fields become doubles (exact below 2^53).
+ * Desktop tool: lcm-gen's decode allocates strings (freed at once). */
 #ifndef HK_REPLAY_TYPES_H
 #define HK_REPLAY_TYPES_H
 
@@ -51,11 +53,18 @@ typedef struct hk_rtype_desc {
 /** Take the names of an encoded channel_desc_t (0 ok, -1 not decodable). */
 int hk_rtype_desc_take(hk_rtype_desc *d, const uint8_t *data, uint32_t len);
 
-/** A flattened message: n pairs name[i] = value[i]. */
+/** Longest string field value kept (longer ones are cut). */
+#define HK_RTYPE_STR_MAX 1024
+
+/** A flattened message: n pairs name[i] = value[i], or name[i] = str[i] when str[i] is not
+ *  NULL (a string field: points into pool, valid until the next flatten). */
 typedef struct hk_rtype_flat {
   int n;
   char name[HK_RTYPE_MAX_VALUES][HK_RTYPE_NAME_MAX];
   double value[HK_RTYPE_MAX_VALUES];
+  const char *str[HK_RTYPE_MAX_VALUES];
+  size_t pool_used;
+  char pool[64 * 1024];
 } hk_rtype_flat;
 
 /** Decode data as type id and flatten it into out (desc may be NULL). 0 ok, -1 when the
