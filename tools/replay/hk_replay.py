@@ -281,8 +281,8 @@ def cmd_report(a, reg):
         if s.unit == "us":
             s.v = [x / 1000.0 for x in s.v]
     rows = [[s] for s in sigs] + ([status[:3], status[3:]] if status else [])
-    titles = [s[0].label if len(s) == 1 else ("TET per period" if s[0].unit == "us" else "overruns, skipped, watchdog")
-              for s in rows]
+    titles = [g[0].label if len(g) == 1 else ("TET per period: " if g[0].unit == "us" else "counts: ") +
+              ", ".join(s.label for s in g) for g in rows]
     fig = make_subplots(rows=len(rows), cols=1, shared_xaxes=True, vertical_spacing=min(0.02, 0.3 / len(rows)),
                         subplot_titles=titles)
     for r, group in enumerate(rows, start=1):
@@ -290,14 +290,13 @@ def cmd_report(a, reg):
             t, v = decimate(s.t, s.v)
             fig.add_trace(go.Scatter(x=t, y=v, name=s.label, mode="lines",
                                      line=dict(width=1.4, shape="hv" if s.step or s.unit == "count" else "linear"),
-                                     hovertemplate="%{y:.6g}"), row=r, col=1)
+                                     hovertemplate="%{y:.6g}", showlegend=False), row=r, col=1)
         fig.update_yaxes(title_text=group[0].axis_label() if len(group) == 1 else group[0].unit, row=r, col=1)
     fig.update_xaxes(showspikes=True, spikemode="across", spikesnap="cursor", spikethickness=1,
                      spikedash="solid", spikecolor="#444", showline=True)
     fig.update_xaxes(title_text="t [s]", row=len(rows), col=1)
     fig.update_layout(height=max(500, 190 * len(rows)), hovermode="x unified", hoversubplots="axis",
-                      margin=dict(l=80, r=30, t=40, b=50), template="plotly_white",
-                      legend=dict(orientation="h", y=1.0, yanchor="bottom"))
+                      margin=dict(l=80, r=30, t=40, b=50), template="plotly_white")
     plot_div = pio.to_html(fig, full_html=False, include_plotlyjs=True, div_id="hk_plots",
                            config={"scrollZoom": True, "displaylogo": False, "responsive": True})
     rows_html = []
