@@ -255,6 +255,7 @@ static int can_send(play_ch *c, const hk_rlog_ev *ev) {
     n = CAN_MAX_DLEN;
   f.len = (uint8_t)n;
   memcpy(f.data, ev->data, n);
+  if (!ev->fd && (ev->can_id & CAN_RTR_FLAG)) f.len = ev->dlc <= CAN_MAX_DLEN ? ev->dlc : CAN_MAX_DLEN; /* a remote request's DLC */
   for (int tries = 0; tries < 100; tries++) {
     ssize_t w = write(fd, &f, mtu);
     if (w == (ssize_t)mtu) return 0;
@@ -447,26 +448,27 @@ static int wait_keys(int64_t until, int *have, const hk_rlog_ev *ev) {
     if (!paused && now >= until) return 0;
     int64_t wake = next_status;
     if (!paused && until < wake) wake = until;
-    if (wake - now > 2000000) { /* the keys by ppoll, the last millisecond by clock_nanosleep */
-      int64_t d = wake - now - 1000000;
-      struct timespec ts = {.tv_sec = (time_t)(d / 1000000000), .tv_nsec = (long)(d % 1000000000)};
-      struct pollfd p = {.fd = STDIN_FILENO, .events = POLLIN};
-      if (ppoll(&p, 1, &ts, NULL) > 0) {
-        unsigned char buf[32];
-        ssize_t n = read(STDIN_FILENO, buf, sizeof buf);
-        if (n <= 0) { /* the terminal went away */
-          quit = 1;
-          return 1;
-        }
-        int changed = 0;
-        for (ssize_t i = 0; i < n; i++) changed |= key(buf[i], have, ev);
-        if (changed) {
-          status(*have, ev);
-          return 1;
-        }
+    /* the keys by ppoll (at once when the wait is short), the last millisecond by clock_nanosleep */
+    int64_t d = wake - now - 1000000;
+    if (d < 0) d = 0;
+    struct timespec ts = {.tv_sec = (time_t)(d / 1000000000), .tv_nsec = (long)(d % 1000000000)};
+    struct pollfd p = {.fd = STDIN_FILENO, .events = POLLIN};
+    if (ppoll(&p, 1, &ts, NULL) > 0) {
+      unsigned char buf[32];
+      ssize_t n = read(STDIN_FILENO, buf, sizeof buf);
+      if (n <= 0) { /* the terminal went away */
+        quit = 1;
+        return 1;
       }
-    } else
-      sleep_until(wake);
+      int changed = 0;
+      for (ssize_t i = 0; i < n; i++) changed |= key(buf[i], have, ev);
+      if (changed) {
+        status(*have, ev);
+        return 1;
+      }
+      continue;
+    }
+    if (d == 0) sleep_until(wake);
   }
 }
 
@@ -599,10 +601,10 @@ static void summary(int64_t wall0) {
       printf("    %-32s %llu\n", c->name, (unsigned long long)c->n);
   }
   if (ch_other.n) printf("    (other channels)                 %llu\n", (unsigned long long)ch_other.n);
-  if (R.skipped_bytes || R.oversize || R.truncated)
-    printf("  reader: %llu bytes skipped at %llu damaged places, %llu oversize records%s\n",
-           (unsigned long long)R.skipped_bytes, (unsigned long long)R.resyncs, (unsigned long long)R.oversize,
-           R.truncated ? ", the file ends inside a record" : "");
+  if (hk_rlog_damaged(&R) || R.oversize) {
+    printf("  ");
+    hk_rlog_print_stats(&R, stdout);
+  }
 }
 
 int hk_replay_play(int argc, char **argv) {
