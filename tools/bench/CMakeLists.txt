@@ -14,6 +14,9 @@ target_compile_definitions(hk_bench PRIVATE "HK_BENCH_BUILD_TYPE=\"${CMAKE_BUILD
 if(TARGET hk_lcm_types)
   add_subdirectory(lcm)
 endif()
+if(TARGET hk_lcm_types)
+  add_subdirectory(replay)
+endif()
 # hk_hyd_steps: issue 7's step-size table for the hydraulic plants (RK4 and rosenbrock2 against a
 # fine-step reference); the scenarios are the tests' (tests/plants/hyd_scenario.c)
 add_executable(hk_hyd_steps hyd_steps.c ${PROJECT_SOURCE_DIR}/tests/plants/hyd_scenario.c)

@@ -162,6 +162,10 @@ int hk_replay_csv(int argc, char **argv) {
   char err[512];
   if (hk_rlog_open(r, path, err, sizeof err) != 0) {
     fprintf(stderr, "hilkit replay csv: %s\n", err);
+    free(r);
+    free(fl);
+    free(desc);
+    free(ch);
     return 4;
   }
   hk_rlog_ev ev;

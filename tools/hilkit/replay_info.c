@@ -396,6 +396,10 @@ int hk_replay_info(int argc, char **argv) {
   char err[512];
   if (hk_rlog_open(r, path, err, sizeof err) != 0) {
     fprintf(stderr, "hilkit replay info: %s\n", err);
+    free(r);
+    free(ch);
+    free(ids);
+    free(v);
     return 4;
   }
   ch[HK_INFO_MAX_CH].name = "(other channels)";
