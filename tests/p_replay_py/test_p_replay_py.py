@@ -253,6 +253,27 @@ def case_report():
         for name, rgb in (("#636efa", (0x63, 0x6e, 0xfa)), ("#EF553B", (0xef, 0x55, 0x3b)), ("#00cc96", (0x00, 0xcc, 0x96))):
             n = sum(1 for p in px if all(abs(a - b) < 30 for a, b in zip(p, rgb)))
             check(n > 300, "screenshot shows a %s trace (%d pixels)" % (name, n))
+    # the time cursor across all signals: a copy of the page hovers at t = 0.537 s through
+    # plotly's own API (as a mouse would) and writes the hover box's text into the DOM
+    hov = os.path.join(WORK, "hover.html")
+    with open(hov, "w", encoding="utf-8") as f:
+        f.write(page.replace("</body>", """<script>
+window.addEventListener('load', function () { setTimeout(function () {
+  var gd = document.getElementById('hk_plots');
+  Plotly.Fx.hover(gd, {xval: 0.537}, 'xy');
+  var p = document.createElement('pre'); p.id = 'hk_hover';
+  p.textContent = document.querySelector('.hoverlayer').textContent; document.body.appendChild(p);
+}, 300); });
+</script></body>"""))
+    hc, hdom, _ = browse(hov, "hover")
+    i = hdom.find('<pre id="hk_hover">')
+    text = hdom[i:hdom.find("</pre>", i)] if i >= 0 else ""
+    print("hover box at t = 0.537 s: %r" % text[19:300])
+    names = ["theta_enc", "w_enc", "count", "i_meas", "i_a", "w_m", "w_L", "T_shaft", "T_f", "u_a",
+             "tet_mean", "tet_p99", "tet_max", "overruns", "skipped", "wd_misses"]
+    check(not hc and text.startswith('<pre id="hk_hover">0.537') and all(n + " :" in text for n in names),
+          "one hover at t = 0.537 s shows all %d signals of every row" % len(names))
+    check("u_a : 6.00000" in text, "the input's held value (6 V) at the cursor")
 
 
 # ---- bad input ----------------------------------------------------------------------------

@@ -15,6 +15,7 @@ read is plotted or exported; the exit status is 1 when the log had damage, 2 whe
 was found, 0 otherwise."""
 
 import argparse
+import array
 import math
 import os
 import sys
@@ -37,12 +38,14 @@ class Run:
         self.run = self.desc = None
         self.prefix = None
         self.types = {}
+        self.counts = {}
         if not os.path.exists(path):
             raise Fail("%s: no such file" % path)
         with LogReader(path) as r:
             n = 0
             for ev in r:
                 n += 1
+                self.counts[ev.channel] = self.counts.get(ev.channel, 0) + 1
                 if ev.channel not in self.types:
                     inf = reg.info(ev.data)
                     self.types[ev.channel] = inf[1] if inf else None
@@ -84,7 +87,30 @@ class Signal:
     def __init__(self, label, unit, channel, field, index, step=False):
         self.label, self.unit, self.channel, self.field, self.index = label, unit, channel, field, index
         self.step = step  # event-like (applied inputs): drawn as a staircase
-        self.t, self.v = [], []
+        self.t, self.v = array.array("d"), array.array("d")
+        self.bucket = 1  # > 1: keep the min and max of every `bucket` samples (bounded memory)
+        self._n = 0
+        self._lo = self._hi = None
+
+    def add(self, t, v):
+        if self.bucket <= 1:
+            self.t.append(t)
+            self.v.append(v)
+            return
+        if self._n == 0 or v < self._lo[1]:
+            self._lo = (t, v)
+        if self._n == 0 or v > self._hi[1]:
+            self._hi = (t, v)
+        self._n += 1
+        if self._n >= self.bucket:
+            self.flush()
+
+    def flush(self):
+        if self._n:
+            for t, v in sorted({self._lo, self._hi}):
+                self.t.append(t)
+                self.v.append(v)
+            self._n = 0
 
     def axis_label(self):
         return "%s [%s]" % (self.label, self.unit) if self.unit else self.label
@@ -138,11 +164,14 @@ def resolve(run, name):
                                       " ".join(n for n, _ in ins) or "(none)", " ".join(sorted(run.types))))
 
 
-def collect(run, sigs, t0=None, t1=None):
-    """Fill the signals' samples in one pass over the log; returns the reader's summary."""
+def collect(run, sigs, t0=None, t1=None, max_points=None):
+    """Fill the signals' samples in one pass over the log; returns the reader's summary. With
+    max_points, a signal keeps about that many points (min and max per bucket: peaks stay)."""
     by_chan = {}
     for s in sigs:
         by_chan.setdefault(s.channel, []).append(s)
+        if max_points and not s.step:
+            s.bucket = max(1, -(-run.counts.get(s.channel, 0) // (max_points // 2)))
     first = None
     with LogReader(run.path) as r:
         for ev in r:
@@ -172,8 +201,9 @@ def collect(run, sigs, t0=None, t1=None):
                 if isinstance(v, (list, tuple, str)):
                     raise Fail("%s is %s, not a number: name one element, e.g. %s[0]" % (
                         s.label, "an array" if not isinstance(v, str) else "a string", s.label))
-                s.t.append(t)
-                s.v.append(float(v))
+                s.add(t, float(v))
+        for s in sigs:
+            s.flush()
         return r.summary()
 
 
@@ -185,10 +215,31 @@ def stairs_to_end(sigs, t_end):
             s.v.append(s.v[-1])
 
 
+def hold_on(grid, s):
+    """s held (sample and hold) at the times of grid, its own change times kept: so that the
+    unified hover box finds a value of every signal at every time (inputs and status are
+    logged at change or at a low rate)."""
+    if not s.t or not grid:
+        return
+    ts = sorted(set(grid).union(s.t))
+    t, v = array.array("d"), array.array("d")
+    j, n = 0, len(s.t)
+    for x in ts:
+        while j + 1 < n and s.t[j + 1] <= x:
+            j += 1
+        if x >= s.t[0]:
+            t.append(x)
+            v.append(s.v[j])
+    s.t, s.v = t, v
+
+
 def default_out(log, suffix):
     base = os.path.basename(log)
     stem = base[:-4] if base.endswith(".lcm") else base
     return os.path.join(os.path.dirname(log) or ".", stem + suffix)
+
+
+PLOT_POINTS = 200000  # per signal in a PNG/SVG (1000 px wide: min/max buckets lose nothing visible)
 
 
 # ---- plot -----------------------------------------------------------------------------------
@@ -201,7 +252,7 @@ def cmd_plot(a, reg):
 
     run = Run(a.log, reg)
     sigs = [resolve(run, n) for n in a.signals]
-    summary = collect(run, sigs, a.t0, a.t1)
+    summary = collect(run, sigs, a.t0, a.t1, max_points=PLOT_POINTS)
     t_end = max((s.t[-1] for s in sigs if s.t and not s.step), default=None)
     stairs_to_end(sigs, a.t1 if a.t1 is not None else t_end)
     empty = [s.label for s in sigs if not s.t]
@@ -235,23 +286,7 @@ def cmd_plot(a, reg):
 
 # ---- report ---------------------------------------------------------------------------------
 
-MAX_POINTS = 20000
-
-
-def decimate(t, v, n=MAX_POINTS):
-    """At most about n points: min and max per bucket, so peaks stay visible."""
-    if len(t) <= n:
-        return t, v
-    b = max(1, len(t) // (n // 2))
-    tt, vv = [], []
-    for i in range(0, len(t), b):
-        seg = v[i:i + b]
-        lo = min(range(len(seg)), key=seg.__getitem__)
-        hi = max(range(len(seg)), key=seg.__getitem__)
-        for j in sorted({lo, hi}):
-            tt.append(t[i + j])
-            vv.append(seg[j])
-    return tt, vv
+MAX_POINTS = 20000  # per signal in the page (a few MB of JSON for a whole plant)
 
 
 def esc(s):
@@ -262,7 +297,6 @@ def esc(s):
 def cmd_report(a, reg):
     import plotly.graph_objects as go
     import plotly.io as pio
-    from plotly.subplots import make_subplots
 
     run = Run(a.log, reg)
     sigs = [resolve(run, n) for n, _ in run.out_names()] + [resolve(run, n) for n, _ in run.in_names()]
@@ -274,28 +308,49 @@ def cmd_report(a, reg):
     if not sigs and not status:
         # no DESC: every numeric field of every decodable channel would be guesswork; say so
         raise Fail("%s: no DESC (channel_desc_t) and no STATUS found: nothing to report (%s)" % (a.log, run.read_summary))
-    summary = collect(run, sigs + status)
+    summary = collect(run, sigs + status, max_points=MAX_POINTS)
     t_end = max((s.t[-1] for s in sigs + status if s.t and not s.step), default=None)
     stairs_to_end(sigs, t_end)
     for s in status:
         if s.unit == "us":
-            s.v = [x / 1000.0 for x in s.v]
+            s.v = array.array("d", (x / 1000.0 for x in s.v))
     rows = [[s] for s in sigs] + ([status[:3], status[3:]] if status else [])
+    fig_traces = []
+    grid = next((s.t for s in sigs if not s.step and s.t), None)
+    for s in sigs + status:
+        if s.step or s in status:
+            s.step = True
+            hold_on(grid, s)
     titles = [g[0].label if len(g) == 1 else ("TET per period: " if g[0].unit == "us" else "counts: ") +
               ", ".join(s.label for s in g) for g in rows]
-    fig = make_subplots(rows=len(rows), cols=1, shared_xaxes=True, vertical_spacing=min(0.02, 0.3 / len(rows)),
-                        subplot_titles=titles)
+    # one x axis shared by every row (stacked y axes): hoversubplots="axis" then puts the time
+    # cursor (spike line) and the unified hover box across all rows; make_subplots would give
+    # each row its own x axis, where the hover stays in one row (plotly.py issue 4603)
+    n = len(rows)
+    gap = min(0.03, 0.3 / n)
+    hgt = (1.0 - gap * (n - 1)) / n
+    layout = {}
+    notes = []
     for r, group in enumerate(rows, start=1):
+        top = 1.0 - (r - 1) * (hgt + gap)
+        ya = "y" if r == 1 else "y%d" % r
+        layout["yaxis" if r == 1 else "yaxis%d" % r] = dict(
+            domain=[max(0.0, top - hgt), top], anchor="x", automargin=True,
+            title=dict(text=group[0].axis_label() if len(group) == 1 else group[0].unit))
+        notes.append(dict(text="<b>%s</b>" % esc(titles[r - 1]), x=0.5, xref="paper", y=top, yref="paper",
+                          xanchor="center", yanchor="bottom", showarrow=False, font=dict(size=13)))
         for s in group:
-            t, v = decimate(s.t, s.v)
-            fig.add_trace(go.Scatter(x=t, y=v, name=s.label, mode="lines",
-                                     line=dict(width=1.4, shape="hv" if s.step or s.unit == "count" else "linear"),
-                                     hovertemplate="%{y:.6g}", showlegend=False), row=r, col=1)
-        fig.update_yaxes(title_text=group[0].axis_label() if len(group) == 1 else group[0].unit, row=r, col=1)
-    fig.update_xaxes(showspikes=True, spikemode="across", spikesnap="cursor", spikethickness=1,
-                     spikedash="solid", spikecolor="#444", showline=True)
-    fig.update_xaxes(title_text="t [s]", row=len(rows), col=1)
-    fig.update_layout(height=max(500, 190 * len(rows)), hovermode="x unified", hoversubplots="axis",
+            fig_traces.append(go.Scatter(x=s.t.tolist(), y=s.v.tolist(), name=s.label, mode="lines",
+                                         xaxis="x", yaxis=ya,
+                                         line=dict(width=1.4, shape="hv" if s.step else "linear"),
+                                         hovertemplate="%{y:.6g}", showlegend=False))
+    fig = go.Figure(data=fig_traces)
+    fig.update_layout(**layout)
+    fig.update_layout(xaxis=dict(anchor="y%d" % n if n > 1 else "y", title=dict(text="t [s]"), showspikes=True,
+                                 spikemode="across", spikesnap="cursor", spikethickness=1, spikedash="solid",
+                                 spikecolor="#444", showline=True),
+                      annotations=notes, height=max(500, 190 * n), hovermode="x unified", hoversubplots="axis",
+                      hoverdistance=-1,
                       margin=dict(l=80, r=30, t=40, b=50), template="plotly_white")
     plot_div = pio.to_html(fig, full_html=False, include_plotlyjs=True, div_id="hk_plots",
                            config={"scrollZoom": True, "displaylogo": False, "responsive": True})
