@@ -10,6 +10,18 @@ if(NOT TARGET hilkit OR NOT TARGET hk_lcm_run OR NOT TARGET hk_lcm_py OR CMAKE_C
   return()
 endif()
 set(HK_PYENV ${PROJECT_SOURCE_DIR}/build/pyenv CACHE PATH "Python venv with LCM's bindings (tools/pyenv.sh)")
+
+# a candump log onto vcan0/vcan1 (label can: in the QEMU guest with every `can` test of the tree,
+# one boot through can_vm_suite, tests/p_can); the receiver is Python's stdlib raw CAN socket, so
+# the host's python3 does (the guest sees the host root read-only); 77 on a host without vcan
+find_program(HK_PYTHON3 python3)
+if(HK_PYTHON3)
+  add_test(NAME p_replay_play_can COMMAND ${HK_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/play_can.py)
+  set_tests_properties(p_replay_play_can PROPERTIES ENVIRONMENT
+    "HK_HILKIT=$<TARGET_FILE:hilkit>;HK_WORK=${CMAKE_CURRENT_BINARY_DIR}" LABELS can RESOURCE_LOCK hk_vcan
+    SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()
+
 if(NOT EXISTS ${HK_PYENV}/bin/python AND NOT "$ENV{CI}" STREQUAL "true")
   message(STATUS "p_replay_play: no venv at ${HK_PYENV} (bash tools/pyenv.sh): the replay play tests are not registered")
   return()
