@@ -500,6 +500,18 @@ static void test_diff(void **state) {
   assert_true(fabs(strtod(cells[3], NULL) - emax[0]) <= 1e-5 * emax[0]);
   assert_true(fabs(strtod(cells[1], NULL) - fs[0]) <= 1e-5 * fs[0]);
 
+  /* the inputs: the controller's u = 0.1 V/count x (100 - count) changes only where the
+   * encoder count does, so the first differing INPUTS is the first step whose count differs */
+  int64_t first_count = -1;
+  for (int i = 0; i < FA.n && first_count < 0; i++)
+    if (FA.v[i][2] != FB.v[i][2]) first_count = FA.step[i];
+  assert_int_equal(replay("diff", wpath("a.lcmlog"), wpath("b.lcmlog"), "--channel", "INPUTS", NULL), 1);
+  got = num_after(g_out, "first divergence: step ");
+  printf("diff A B --channel INPUTS: first divergence reported at step %lld; the first step whose count differs "
+         "(liblcm): %lld\n", got, (long long)first_count);
+  assert_int_equal(got, first_count);
+  assert_non_null(strstr(g_out, "signal u_a"));
+
   /* a run cut short: the steps only in A are counted and fail the comparison */
   cut_log(wpath("a.lcmlog"), wpath("a_half.lcmlog"), file_size(wpath("a.lcmlog")) / 2);
   static facts FH;

@@ -164,6 +164,8 @@ typedef struct rs_scan {
   rs_run run;
   int have_desc, desc_n_out;
   char out_name[RS_MAX_SIG][RS_NAME], out_unit[RS_MAX_SIG][32];
+  int desc_n_in;
+  char in_name[RS_MAX_SIG][RS_NAME], in_unit[RS_MAX_SIG][32];
   char ch[HK_RLOG_MAX_CHANNEL + 1]; /* the channel compared, once found */
   int is_cmd;                        /* it carries command_t (else outputs_t) */
   int n_sig;
@@ -304,6 +306,11 @@ static int scan(hk_rlog *R, rs_scan *S, const char *path, const rs_opts *o, cons
           snprintf(S->out_name[i], RS_NAME, "%s", d.out_name[i]);
           snprintf(S->out_unit[i], sizeof S->out_unit[i], "%s", d.out_unit[i]);
         }
+        S->desc_n_in = d.n_in;
+        for (int i = 0; i < d.n_in && i < RS_MAX_SIG; i++) {
+          snprintf(S->in_name[i], RS_NAME, "%s", d.in_name[i]);
+          snprintf(S->in_unit[i], sizeof S->in_unit[i], "%s", d.in_unit[i]);
+        }
         hilkit_channel_desc_t_decode_cleanup(&d);
       }
       continue;
@@ -333,7 +340,10 @@ static int scan(hk_rlog *R, rs_scan *S, const char *path, const rs_opts *o, cons
       continue;
     }
     if (S->last_step >= 0 && step <= S->last_step) {
-      S->dups++;
+      /* the same step again supersedes (INPUTS: the start record, then the first command) */
+      if (step < S->last_step) S->dups++;
+      for (int i = 0; i < n && step == S->last_step; i++)
+        if (fabs(v[i]) > S->fs[i]) S->fs[i] = fabs(v[i]);
       continue;
     }
     if (S->last_step >= 0 && (uint64_t)(step - S->last_step) > RS_MAX_JUMP) {
@@ -899,19 +909,52 @@ static void diff_usage(FILE *f) {
           RS_RTOL_FLOAT, RS_RTOL_FIXED);
 }
 
-/* the next record of the compared channel; 1 got, 0 at the end */
-static int next_rec(hk_rlog *R, const rs_scan *S, int64_t *last, int64_t *step, double *t, double *v) {
+/* the compared channel's records in step order; a record naming the step of the one before
+ * supersedes it (one record of lookahead) */
+typedef struct rs_stream {
+  hk_rlog *R;
+  const rs_scan *S;
+  int have; /* a record read ahead */
+  int64_t last, step;
+  double t, v[RS_MAX_SIG];
+} rs_stream;
+
+/* the next valid record into st->step/t/v (read ahead); 1 got, 0 at the end */
+static int read_one(rs_stream *st) {
   hk_rlog_ev ev;
-  while (hk_rlog_next(R, &ev) == 1 && ev.offset < S->end) {
+  const rs_scan *S = st->S;
+  while (hk_rlog_next(st->R, &ev) == 1 && ev.offset < S->end) {
     if (strcmp(ev.channel, S->ch)) continue;
     int is_cmd, n;
-    if (!decode_values(&ev, &is_cmd, step, t, &n, v) || is_cmd != S->is_cmd || n != S->n_sig) continue;
-    if (*last >= 0 && (*step <= *last || (uint64_t)(*step - *last) > RS_MAX_JUMP)) continue;
-    *last = *step;
-    if (S->run.have && isnan(*t)) *t = S->run.t0 + (double)*step * S->run.h;
+    int64_t step;
+    double t, v[RS_MAX_SIG];
+    if (!decode_values(&ev, &is_cmd, &step, &t, &n, v) || is_cmd != S->is_cmd || n != S->n_sig) continue;
+    if (st->last >= 0 && (step < st->last || (uint64_t)(step - st->last) > RS_MAX_JUMP)) continue;
+    st->last = step;
+    st->step = step;
+    st->t = S->run.have && isnan(t) ? S->run.t0 + (double)step * S->run.h : t;
+    memcpy(st->v, v, sizeof v);
     return 1;
   }
   return 0;
+}
+
+/* the next record, with those of the same step after it folded in; 1 got, 0 at the end */
+static int next_rec(rs_stream *st, int64_t *step, double *t, double *v) {
+  if (!st->have && !read_one(st)) return 0;
+  *step = st->step;
+  *t = st->t;
+  memcpy(v, st->v, sizeof st->v);
+  st->have = 0;
+  while (read_one(st)) {
+    if (st->step != *step) {
+      st->have = 1;
+      break;
+    }
+    *t = st->t;
+    memcpy(v, st->v, sizeof st->v);
+  }
+  return 1;
 }
 
 int hk_replay_diff(int argc, char **argv) {
@@ -961,11 +1004,10 @@ int hk_replay_diff(int argc, char **argv) {
   }
   const char *names[RS_MAX_SIG] = {0}, *units[RS_MAX_SIG] = {0};
   const rs_scan *D = A->have_desc ? A : B->have_desc ? B : NULL;
-  if (D && !A->is_cmd)
-    for (int i = 0; i < D->desc_n_out && i < RS_MAX_SIG; i++) {
-      names[i] = D->out_name[i];
-      units[i] = D->out_unit[i];
-    }
+  for (int i = 0; D && i < (A->is_cmd ? D->desc_n_in : D->desc_n_out) && i < RS_MAX_SIG; i++) {
+    names[i] = A->is_cmd ? D->in_name[i] : D->out_name[i];
+    units[i] = A->is_cmd ? D->in_unit[i] : D->out_unit[i];
+  }
   if ((rc = cmp_setup(&C, A, &o, ba, bb, names, units, "diff")) != 0) return rc;
   if (open_log(&R1, A->path, "diff")) return 2;
   if (open_log(&R2, B->path, "diff")) {
@@ -973,22 +1015,30 @@ int hk_replay_diff(int argc, char **argv) {
     return 2;
   }
   double va[RS_MAX_SIG], vb[RS_MAX_SIG], ta = 0, tb = 0;
-  int64_t la = -1, lb = -1, sa = 0, sb = 0, first_only_a = -1, first_only_b = -1;
+  int64_t sa = 0, sb = 0, first_only_a = -1, first_only_b = -1;
   uint64_t only_a = 0, only_b = 0;
-  int ha = next_rec(&R1, A, &la, &sa, &ta, va), hb = next_rec(&R2, B, &lb, &sb, &tb, vb);
+  static rs_stream xa, xb;
+  memset(&xa, 0, sizeof xa);
+  memset(&xb, 0, sizeof xb);
+  xa.R = &R1;
+  xa.S = A;
+  xb.R = &R2;
+  xb.S = B;
+  xa.last = xb.last = -1;
+  int ha = next_rec(&xa, &sa, &ta, va), hb = next_rec(&xb, &sb, &tb, vb);
   while (ha || hb) {
     if (ha && hb && sa == sb) {
       cmp_record(&C, sa, ta, va, vb);
-      ha = next_rec(&R1, A, &la, &sa, &ta, va);
-      hb = next_rec(&R2, B, &lb, &sb, &tb, vb);
+      ha = next_rec(&xa, &sa, &ta, va);
+      hb = next_rec(&xb, &sb, &tb, vb);
     } else if (ha && (!hb || sa < sb)) {
       if (first_only_a < 0) first_only_a = sa;
       only_a++;
-      ha = next_rec(&R1, A, &la, &sa, &ta, va);
+      ha = next_rec(&xa, &sa, &ta, va);
     } else {
       if (first_only_b < 0) first_only_b = sb;
       only_b++;
-      hb = next_rec(&R2, B, &lb, &sb, &tb, vb);
+      hb = next_rec(&xb, &sb, &tb, vb);
     }
   }
   hk_rlog_close(&R1);
