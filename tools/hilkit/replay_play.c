@@ -677,7 +677,12 @@ int hk_replay_play(int argc, char **argv) {
                    rel_s(prev_ut), O.shorten ? "shortened to --max-gap" : "kept: waiting it out; --shorten-gaps cuts it");
           note(m);
         }
-        if (O.shorten && !paused) lref += ev.utime - prev_ut - max_gap_us;
+        if (O.shorten) { /* the mapping, or the log time held by a pause, jumps over the excess */
+          if (paused)
+            pause_lt += ev.utime - prev_ut - max_gap_us;
+          else
+            lref += ev.utime - prev_ut - max_gap_us;
+        }
       }
     }
     if (paused) {
