@@ -65,27 +65,26 @@ class LogReader:
                     self._skip(len(hdr))
                 return
             sync, seq, utime, clen, dlen = HDR.unpack(hdr)
-            if sync != SYNC or clen == 0 or clen > MAX_CHANNEL or dlen > MAX_DATA or utime < 0:
+            channel, short = None, False
+            if sync == SYNC and 0 < clen <= MAX_CHANNEL and dlen <= MAX_DATA and utime >= 0:
+                body = f.read(clen + dlen)
+                short = len(body) < clen + dlen
+                if not short:
+                    try:
+                        channel = body[:clen].decode("utf-8")
+                    except UnicodeDecodeError:
+                        pass
+                    if channel is not None and "\0" in channel:
+                        channel = None
+            if channel is None:
+                # a damaged record: go on at the next sync word; none, and the header was
+                # valid: the file ends inside this record (a truncated log)
                 nxt = self._find_sync(pos + 1)
                 if nxt < 0:
-                    self._skip(self.size - pos)
-                    return
-                self._skip(nxt - pos)
-                pos = nxt
-                continue
-            body = f.read(clen + dlen)
-            if len(body) < clen + dlen:
-                # the file ends inside this record: a truncated log (or a false sync in garbage)
-                self.truncated = True
-                return
-            try:
-                channel = body[:clen].decode("utf-8")
-            except UnicodeDecodeError:
-                channel = None
-            if channel is None or "\0" in channel:
-                nxt = self._find_sync(pos + 1)
-                if nxt < 0:
-                    self._skip(self.size - pos)
+                    if short:
+                        self.truncated = True
+                    else:
+                        self._skip(self.size - pos)
                     return
                 self._skip(nxt - pos)
                 pos = nxt
