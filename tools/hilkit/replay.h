@@ -73,6 +73,10 @@ const char *hk_rlog_kind_name(hk_rlog_kind k);
 int hk_rlog_damaged(const hk_rlog *r);
 /** One line of reader statistics ("reader: N events, S bytes skipped in R places, ..."). */
 void hk_rlog_print_stats(const hk_rlog *r, FILE *f);
+/** The exit code of a tool that read the whole log, with its message on stderr ("TOOL: PATH
+ *  is damaged: ...; WHAT the N events read"): 0 clean, 1 damage met (partial results), 3 no
+ *  event in the file (empty, or nothing recognisable). */
+int hk_rlog_verdict(const hk_rlog *r, const char *tool, const char *path, const char *what);
 
 /* ---- the subcommands (argv after "hilkit replay CMD") ---------------------------------- */
 

@@ -17,6 +17,7 @@
 #define _POSIX_C_SOURCE 200809L
 #include <errno.h>
 #include <inttypes.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -51,27 +52,85 @@ static void usage(FILE *f) {
           "  in the file, 4 cannot read the log or write a file\n");
 }
 
-static void put_str(FILE *f, const char *s) {
-  fputc('"', f);
+/* a row is built in memory and written with one fwrite (stdio's per-call locking of fputc
+ * would cost more than the formatting) */
+typedef struct rowbuf {
+  char *b;
+  size_t n, cap;
+} rowbuf;
+
+static void rb_need(rowbuf *r, size_t k) {
+  if (r->n + k <= r->cap) return;
+  size_t cap = r->cap ? r->cap : 4096;
+  while (cap < r->n + k) cap *= 2;
+  char *b = realloc(r->b, cap);
+  if (!b) {
+    fprintf(stderr, "hilkit replay csv: out of memory\n");
+    exit(4);
+  }
+  r->b = b;
+  r->cap = cap;
+}
+
+static void rb_c(rowbuf *r, char c) {
+  rb_need(r, 1);
+  r->b[r->n++] = c;
+}
+
+static void rb_s(rowbuf *r, const char *s) {
+  size_t k = strlen(s);
+  rb_need(r, k);
+  memcpy(r->b + r->n, s, k);
+  r->n += k;
+}
+
+static void rb_str(rowbuf *r, const char *s) {
+  rb_need(r, 2 * strlen(s) + 2);
+  r->b[r->n++] = '"';
   for (; *s; s++) {
-    if (*s == '"') fputc('"', f);
-    fputc(*s, f);
+    if (*s == '"') r->b[r->n++] = '"';
+    r->b[r->n++] = *s;
   }
-  fputc('"', f);
+  r->b[r->n++] = '"';
 }
 
-static void put_num(FILE *f, double v) {
-  char b[40];
-  int n = snprintf(b, sizeof b, "%.17g", v);
-  fwrite(b, 1, (size_t)n, f);
+static void rb_i64(rowbuf *r, int64_t v) {
+  char t[24];
+  int k = 0;
+  uint64_t u = v < 0 ? (uint64_t)0 - (uint64_t)v : (uint64_t)v;
+  do {
+    t[k++] = (char)('0' + (int)(u % 10u));
+    u /= 10u;
+  } while (u);
+  rb_need(r, (size_t)k + 1);
+  if (v < 0) r->b[r->n++] = '-';
+  while (k) r->b[r->n++] = t[--k];
 }
 
-static void put_hex(FILE *f, const uint8_t *d, uint32_t n) {
+/* %.17g: the double read back is the same double; integers below 2^53 (what %.17g prints
+ * without an exponent) take the fast path, -0 does not */
+static void rb_num(rowbuf *r, double v) {
+  if (v >= -9007199254740992.0 && v <= 9007199254740992.0 && v == (double)(int64_t)v && !(v == 0.0 && signbit(v))) {
+    rb_i64(r, (int64_t)v);
+    return;
+  }
+  rb_need(r, 32);
+  int k = snprintf(r->b + r->n, 32, "%.17g", v);
+  r->n += (size_t)k;
+}
+
+static void rb_hex(rowbuf *r, const uint8_t *d, uint32_t n) {
   static const char hx[] = "0123456789ABCDEF";
+  rb_need(r, 2u * (size_t)n);
   for (uint32_t i = 0; i < n; i++) {
-    fputc(hx[d[i] >> 4], f);
-    fputc(hx[d[i] & 15], f);
+    r->b[r->n++] = hx[d[i] >> 4];
+    r->b[r->n++] = hx[d[i] & 15];
   }
+}
+
+static void rb_flush(rowbuf *r, FILE *f) {
+  fwrite(r->b, 1, r->n, f);
+  r->n = 0;
 }
 
 static char *file_name(const char *dir, const char *ch, int nth) {
@@ -180,6 +239,7 @@ int hk_replay_csv(int argc, char **argv) {
   }
   int nch = 0, too_many = 0;
   int64_t t0 = 0;
+  rowbuf row = {NULL, 0, 0};
   while ((k = hk_rlog_next(r, &ev)) == 1) {
     if (r->events == 1) t0 = ev.utime;
     int c = 0;
@@ -222,9 +282,10 @@ int hk_replay_csv(int argc, char **argv) {
           fputs("utime,t_log", f);
           for (int i = 0; i < fl->n; i++) {
             memcpy(ch[c].col[i], fl->name[i], HK_RTYPE_NAME_MAX);
-            fputc(',', f);
-            if (strpbrk(fl->name[i], ",\"\n")) put_str(f, fl->name[i]);
-            else fputs(fl->name[i], f);
+            rb_c(&row, ',');
+            if (strpbrk(fl->name[i], ",\"\n")) rb_str(&row, fl->name[i]);
+            else rb_s(&row, fl->name[i]);
+            rb_flush(&row, f);
           }
           fputc('\n', f);
         }
@@ -236,22 +297,31 @@ int hk_replay_csv(int argc, char **argv) {
     if (r->kind == HK_RLOG_CANDUMP) {
       uint32_t id = ev.can_id;
       int eff = (id & 0x80000000u) != 0, rtr = (id & 0x40000000u) != 0, er = (id & 0x20000000u) != 0;
-      fprintf(f, "%" PRId64 ",", ev.utime);
-      put_num(f, (double)(ev.utime - t0) / 1e6);
-      fprintf(f, eff ? ",%08" PRIX32 : ",%03" PRIX32, id & 0x1FFFFFFFu);
-      fprintf(f, ",%d,%d,%d,%d,%d,%d,%u,", eff, rtr, er, ev.fd, ev.fd_flags & 1, (ev.fd_flags >> 1) & 1,
-              rtr ? (unsigned)ev.dlc : (unsigned)ev.len);
-      put_hex(f, ev.data, ev.len);
-      fputc('\n', f);
+      char b[80];
+      rb_i64(&row, ev.utime);
+      rb_c(&row, ',');
+      rb_num(&row, (double)(ev.utime - t0) / 1e6);
+      snprintf(b, sizeof b, eff ? ",%08" PRIX32 : ",%03" PRIX32, id & 0x1FFFFFFFu);
+      rb_s(&row, b);
+      snprintf(b, sizeof b, ",%d,%d,%d,%d,%d,%d,%u,", eff, rtr, er, ev.fd, ev.fd_flags & 1, (ev.fd_flags >> 1) & 1,
+               rtr ? (unsigned)ev.dlc : (unsigned)ev.len);
+      rb_s(&row, b);
+      rb_hex(&row, ev.data, ev.len);
+      rb_c(&row, '\n');
+      rb_flush(&row, f);
       C->rows++;
       continue;
     }
     if (C->type == HK_RT_UNKNOWN) {
-      fprintf(f, "%" PRId64 ",", ev.utime);
-      put_num(f, (double)(ev.utime - t0) / 1e6);
-      fprintf(f, ",%" PRIu32 ",", ev.len);
-      put_hex(f, ev.data, ev.len);
-      fputc('\n', f);
+      rb_i64(&row, ev.utime);
+      rb_c(&row, ',');
+      rb_num(&row, (double)(ev.utime - t0) / 1e6);
+      rb_c(&row, ',');
+      rb_i64(&row, ev.len);
+      rb_c(&row, ',');
+      rb_hex(&row, ev.data, ev.len);
+      rb_c(&row, '\n');
+      rb_flush(&row, f);
       C->rows++;
       continue;
     }
@@ -262,20 +332,22 @@ int hk_replay_csv(int argc, char **argv) {
     int same = fl->n == C->ncol;
     for (int i = 0; same && i < fl->n; i++) same = !strcmp(fl->name[i], C->col[i]);
     if (!same) C->reshaped++;
-    fprintf(f, "%" PRId64 ",", ev.utime);
-    put_num(f, (double)(ev.utime - t0) / 1e6);
+    rb_i64(&row, ev.utime);
+    rb_c(&row, ',');
+    rb_num(&row, (double)(ev.utime - t0) / 1e6);
     for (int i = 0; i < C->ncol; i++) {
       int j = i;
       if (!same) {
         for (j = 0; j < fl->n && strcmp(fl->name[j], C->col[i]); j++) {
         }
       }
-      fputc(',', f);
+      rb_c(&row, ',');
       if (j >= fl->n) continue;
-      if (fl->str[j]) put_str(f, fl->str[j]);
-      else put_num(f, fl->value[j]);
+      if (fl->str[j]) rb_str(&row, fl->str[j]);
+      else rb_num(&row, fl->value[j]);
     }
-    fputc('\n', f);
+    rb_c(&row, '\n');
+    rb_flush(&row, f);
     C->rows++;
   }
   if (k < 0) {
@@ -306,18 +378,9 @@ int hk_replay_csv(int argc, char **argv) {
   if (too_many) fprintf(stderr, "hilkit replay csv: more than %d channels: %d not exported\n", HK_CSV_MAX_CH, too_many);
   printf("%d files written in %s\n", files, dir);
   hk_rlog_print_stats(r, stdout);
-  if (rc == 0) {
-    if (r->events == 0) {
-      fprintf(stderr, "hilkit replay csv: %s: no event in the file (%s)\n", path,
-              r->pos == 0 ? "empty" : "nothing recognisable: not an LCM event log or a candump log, or damaged throughout");
-      rc = 3;
-    } else if (hk_rlog_damaged(r)) {
-      fprintf(stderr, "hilkit replay csv: %s is damaged: %" PRIu64 " bytes skipped in %" PRIu64 " places%s; the files hold the %" PRIu64 " events read\n",
-              path, r->skipped_bytes, r->resyncs, r->truncated ? ", the last record truncated" : "", r->events);
-      rc = 1;
-    }
-  }
+  if (rc == 0) rc = hk_rlog_verdict(r, "hilkit replay csv", path, "the files hold");
   hk_rlog_close(r);
+  free(row.b);
   free(ch);
   free(desc);
   free(fl);

@@ -499,17 +499,7 @@ int hk_replay_info(int argc, char **argv) {
   if (r->kind == HK_RLOG_LCM) print_run(o, v);
   fputc('\n', o);
   hk_rlog_print_stats(r, o);
-  if (rc == 0) {
-    if (r->events == 0) {
-      fprintf(stderr, "hilkit replay info: %s: no event in the file (%s)\n", path,
-              r->pos == 0 ? "empty" : "nothing recognisable: not an LCM event log or a candump log, or damaged throughout");
-      rc = 3;
-    } else if (hk_rlog_damaged(r)) {
-      fprintf(stderr, "hilkit replay info: %s is damaged: %" PRIu64 " bytes skipped in %" PRIu64 " places%s; the figures cover the %" PRIu64 " events read\n",
-              path, r->skipped_bytes, r->resyncs, r->truncated ? ", the last record truncated" : "", r->events);
-      rc = 1;
-    }
-  }
+  if (rc == 0) rc = hk_rlog_verdict(r, "hilkit replay info", path, "the figures cover");
   hk_rlog_close(r);
   if (v->have_run) hilkit_run_info_t_decode_cleanup(&v->run);
   if (v->have_desc) hilkit_channel_desc_t_decode_cleanup(&v->desc);

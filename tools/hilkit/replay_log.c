@@ -66,6 +66,20 @@ void hk_rlog_print_stats(const hk_rlog *r, FILE *f) {
   fputc('\n', f);
 }
 
+int hk_rlog_verdict(const hk_rlog *r, const char *tool, const char *path, const char *what) {
+  if (r->events == 0) {
+    fprintf(stderr, "%s: %s: no event in the file (%s)\n", tool, path,
+            r->pos == 0 ? "empty"
+                        : "nothing recognisable: not an LCM event log or a candump log, or damaged throughout");
+    return 3;
+  }
+  if (!hk_rlog_damaged(r)) return 0;
+  fprintf(stderr, "%s: %s is damaged: %llu bytes skipped in %llu places%s; %s the %llu events read\n", tool, path,
+          (unsigned long long)r->skipped_bytes, (unsigned long long)r->resyncs,
+          r->truncated ? ", the last record truncated" : "", what, (unsigned long long)r->events);
+  return 1;
+}
+
 static void damage(hk_rlog *r, uint64_t at) {
   if (r->first_damage < 0) r->first_damage = (int64_t)at;
 }

@@ -79,16 +79,42 @@ static void num(hk_rtype_flat *o, const char *name, double v) {
   o->value[o->n++] = v;
 }
 
-static void numi(hk_rtype_flat *o, const char *prefix, int i, double v) {
-  char b[HK_RTYPE_NAME_MAX];
-  snprintf(b, sizeof b, "%s.%d", prefix, i);
-  num(o, b, v);
+/* prefix + "." + tail into a name (cut at HK_RTYPE_NAME_MAX - 1); no printf: this runs for
+ * every value of every message */
+static void join(char *dst, const char *prefix, const char *tail) {
+  size_t a = strlen(prefix), b = strlen(tail);
+  if (a > HK_RTYPE_NAME_MAX - 2) a = HK_RTYPE_NAME_MAX - 2;
+  if (a + 1 + b > HK_RTYPE_NAME_MAX - 1) b = HK_RTYPE_NAME_MAX - 2 - a;
+  memcpy(dst, prefix, a);
+  dst[a] = '.';
+  memcpy(dst + a + 1, tail, b);
+  dst[a + 1 + b] = '\0';
+}
+
+static void itoa10(char *b, int i) {
+  char t[12];
+  int k = 0;
+  unsigned u = i < 0 ? 0u : (unsigned)i;
+  do {
+    t[k++] = (char)('0' + (int)(u % 10u));
+    u /= 10u;
+  } while (u);
+  int j = 0;
+  while (k) b[j++] = t[--k];
+  b[j] = '\0';
 }
 
 static void numn(hk_rtype_flat *o, const char *prefix, const char *name, double v) {
-  char b[HK_RTYPE_NAME_MAX + 16];
-  snprintf(b, sizeof b, "%s.%s", prefix, name);
-  num(o, b, v);
+  if (o->n >= HK_RTYPE_MAX_VALUES) return;
+  join(o->name[o->n], prefix, name);
+  o->str[o->n] = NULL;
+  o->value[o->n++] = v;
+}
+
+static void numi(hk_rtype_flat *o, const char *prefix, int i, double v) {
+  char b[12];
+  itoa10(b, i);
+  numn(o, prefix, b, v);
 }
 
 /* a string field: kept in the message's pool (cut at HK_RTYPE_STR_MAX) */
@@ -107,8 +133,9 @@ static void str(hk_rtype_flat *o, const char *name, const char *s) {
 }
 
 static void stri(hk_rtype_flat *o, const char *prefix, int i, const char *s) {
-  char b[HK_RTYPE_NAME_MAX];
-  snprintf(b, sizeof b, "%s.%d", prefix, i);
+  char b[HK_RTYPE_NAME_MAX], d[12];
+  itoa10(d, i);
+  join(b, prefix, d);
   str(o, b, s);
 }
 

@@ -2,8 +2,10 @@
 # run_replay_bench.sh [BUILD] [SIZE_MB] - issue 9's replay benchmark (printed, not in CI).
 #
 # Makes an LCM event log of at least SIZE_MB (default 1024) MB with a long faster-than-real-time
-# run (hilkit run servo --pace afap --io-rate 10000 on memq://, --log) under a fresh directory in
-# /tmp (free space checked with df first; deleted at the end), then times on the same log, each
+# run (hilkit run servo --pace realtime --speed 25 --io-rate 10000 on memq://, --log: 250000
+# records a second; --pace afap outruns the log writer here, whose ring then drops records, so
+# the paced run is what makes a whole log) under a fresh directory in /tmp (free space checked
+# with df first; deleted at the end), then times on the same log, each
 # twice (the second, warm-cache run is the figure; the first reads it into the page cache):
 #   hilkit replay info LOG           (streamed statistics)
 #   hilkit replay csv LOG            (every channel to CSV, %.17g)
@@ -34,9 +36,10 @@ log=$work/big.lcmlog
 # one period: an OUTPUTS record of 325 bytes, a STATUS of 179 every 100 periods
 periods=$(( size_mb * 1024 * 1024 / 320 + 1000 ))
 t=$(awk -v p="$periods" 'BEGIN {printf "%.4f", p / 10000}')
-echo "== making the log: hilkit run servo --pace afap --io-rate 10000 --t $t ($periods periods)"
-/usr/bin/time -f "   run: %e s wall, peak RSS %M KiB" "$hilkit" run servo --url memq:// --pace afap \
-  --io-rate 10000 --t "$t" --start-timeout 0 --log "$log" | grep -E "^log:" || true
+speed=${HK_BENCH_SPEED:-25}
+echo "== making the log: hilkit run servo --pace realtime --speed $speed --io-rate 10000 --t $t ($periods periods)"
+/usr/bin/time -f "   run: %e s wall, peak RSS %M KiB" "$hilkit" run servo --url memq:// --pace realtime \
+  --speed "$speed" --io-rate 10000 --t "$t" --start-timeout 0 --log "$log" | grep -E "^log:" || true
 bytes=$(stat -c %s "$log")
 mb=$(awk -v b="$bytes" 'BEGIN {printf "%.1f", b / 1e6}')
 echo "   log: $bytes bytes ($mb MB)"
