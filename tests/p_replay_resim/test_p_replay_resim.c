@@ -9,8 +9,11 @@
  * (kp 0.1 V/count, set point 100 counts from t = 0.05 s), in a network namespace of its own
  * (tests/support/hk_netns.sh) on a udpm port of its own:
  *   A  nominal parameters; this driver sends a parameter request motor.R_a = 1.2 ohm once it
- *      hears the outputs of t >= 0.6 s (the plant logs PARAM and PARAM_ACK with the step);
- *   B  the same with `--set load.J=0.02` (nominal 0.01), no parameter request.
+ *      hears the outputs of t >= 0.3 s (the plant logs PARAM and PARAM_ACK with the step; 700
+ *      periods before the end, so that the request still beats the run on a loaded machine);
+ *   B  the same with `--set load.J=0.02` (nominal 0.01), no parameter request;
+ *   C  nominal, real-time pacing for 0.5 s: the controller's commands taken at whatever period
+ *      they arrive (free-running: the newest applied after step1), a run no one can repeat.
  * Before t = 0.05 s the measured count is 0 and so is the set point: the controller sends
  * exactly 0 V, the plant sits at rest and nothing it outputs depends on J. The first non-zero
  * input takes effect at step k0 (the step its INPUTS record names: applied after step1 of
@@ -43,9 +46,9 @@
 #define PREFIX "HK_SERVO_"
 #define MAXREC 4096
 #define NSIG 9
-#define PARAM_AT_STEP 6000
+#define PARAM_AT_STEP 3000
 
-static const char *g_work;
+static const char *g_work, *g_case;
 static char g_url[128];
 static pid_t g_kid[4];
 
@@ -157,7 +160,9 @@ static int replay(const char *a0, ...) {
   for (const char *a = a0; a && n < 31; a = va_arg(ap, const char *)) argv[n++] = (char *)a;
   va_end(ap);
   argv[n] = NULL;
-  const char *o = wpath("cmd.out"), *e = wpath("cmd.err");
+  char o[1024], e[1024]; /* per case: CTest runs the cases in parallel */
+  snprintf(o, sizeof o, "%s_%s.out", wpath("cmd"), g_case);
+  snprintf(e, sizeof e, "%s_%s.err", wpath("cmd"), g_case);
   pid_t p = spawn(argv, o, e);
   int rc = reap(p, 120);
   g_out = slurp(o);
@@ -186,7 +191,7 @@ typedef struct facts {
   int64_t applied;              /* PARAM_ACK OK's applied step, -1 none */
   int acks_ok, params, inputs;
 } facts;
-static facts FA, FB;
+static facts FA, FB, FC;
 
 static void read_facts(const char *file, facts *f) {
   memset(f, 0, sizeof *f);
@@ -317,7 +322,7 @@ static void on_out(const lcm_recv_buf_t *rb, const char *ch, void *u) {
   }
 }
 
-static void one_run(const char *tag, const char *set, int param) {
+static void one_run(const char *tag, const char *pace, const char *t_end, const char *set, int param) {
   char out[1024], err[1024], cout[1024], cerr[1024];
   snprintf(out, sizeof out, "%s", wpath(tag));
   strncat(out, ".plant.out", sizeof out - strlen(out) - 1);
@@ -332,12 +337,12 @@ static void one_run(const char *tag, const char *set, int param) {
   strncat(log, ".lcmlog", sizeof log - strlen(log) - 1);
   remove(log);
   listener L = {lcm_create(g_url), param, 0, -1};
-  assert_non_null(L.lcm);
+  if (!L.lcm) fail_msg("lcm_create(%s) failed (no multicast route outside a network namespace?)", g_url);
   lcm_subscribe(L.lcm, PREFIX "OUTPUTS", on_out, &L);
   char *pargv[40];
   int n = 0;
   const char *pa[] = {env("HK_HILKIT"), "run", "servo", "--lcm", "on", "--url", g_url, "--prefix", PREFIX,
-                      "--pace", "lockstep", "--t", "1", "--log", log, "--timeout", "2", "--rt-priority", "0",
+                      "--pace", pace, "--t", t_end, "--log", log, "--timeout", "2", "--rt-priority", "0",
                       "--mlock", "off", NULL};
   for (int k = 0; pa[k]; k++) pargv[n++] = (char *)pa[k];
   if (set) {
@@ -371,10 +376,13 @@ static void one_run(const char *tag, const char *set, int param) {
 
 static void test_record(void **state) {
   (void)state;
-  one_run("a", NULL, 1);
-  one_run("b", "load.J=0.02", 0);
+  printf("network namespace: HK_NETNS=%s, %s\n", getenv("HK_NETNS") ? getenv("HK_NETNS") : "(unset)", g_url);
+  one_run("a", "lockstep", "1", NULL, 1);
+  one_run("b", "lockstep", "1", "load.J=0.02", 0);
+  one_run("c", "realtime", "0.5", NULL, 0);
   read_facts(wpath("a.lcmlog"), &FA);
   read_facts(wpath("b.lcmlog"), &FB);
+  read_facts(wpath("c.lcmlog"), &FC);
   printf("A: %d outputs, %d inputs, first non-zero input at step %lld, %d PARAM, %d PARAM_ACK OK (applied at "
          "step %lld); B: %d outputs, first non-zero input at step %lld\n",
          FA.n, FA.inputs, (long long)FA.k0, FA.params, FA.acks_ok, (long long)FA.applied, FB.n, (long long)FB.k0);
@@ -386,6 +394,10 @@ static void test_record(void **state) {
   assert_int_equal(FA.acks_ok, 1);
   assert_int_equal(FA.params, 1);
   assert_true(FA.applied > PARAM_AT_STEP);
+  printf("C (real time): %d outputs, %d inputs, first non-zero input at step %lld\n", FC.n, FC.inputs,
+         (long long)FC.k0);
+  assert_int_equal(FC.n, 500);
+  assert_true(FC.k0 > 0);
 }
 
 /* ---- the checks ---- */
@@ -393,7 +405,8 @@ static void test_record(void **state) {
 static void need_logs(void) {
   read_facts(wpath("a.lcmlog"), &FA);
   read_facts(wpath("b.lcmlog"), &FB);
-  if (FA.n != 1000 || FB.n != 1000) fail_msg("the recorded logs are missing: the record fixture failed");
+  read_facts(wpath("c.lcmlog"), &FC);
+  if (FA.n != 1000 || FB.n != 1000 || FC.n != 500) fail_msg("the recorded logs are missing: the record fixture failed");
 }
 
 /* a: the recording re-simulated bit for bit, the logged parameter change included; without
@@ -408,6 +421,13 @@ static void test_exact(void **state) {
   assert_int_equal(FA.inputs, 1001);
   assert_int_equal(replay("resim", wpath("b.lcmlog"), "--quiet", NULL), 0);
   assert_non_null(strstr(g_out, "bit for bit: 0 differences"));
+
+  /* the real-time run: commands taken at whatever period they came in (free-running: applied
+   * after step1, logged before the outputs of that step); its own log is all resim has */
+  assert_int_equal(replay("resim", wpath("c.lcmlog"), "--quiet", NULL), 0);
+  assert_non_null(strstr(g_out, "bit for bit: 0 differences"));
+  assert_int_equal(num_after(g_out, "compared "), FC.n);
+  assert_int_equal(num_after(g_out, "applied "), FC.inputs);
 
   /* the change removed from the log: the outputs before it still agree, the first record
    * after the applied step (the swap is at step1 of `applied`; the outputs of the period
@@ -434,6 +454,14 @@ static void test_set(void **state) {
   assert_non_null(strstr(g_out, "load.J 0.01 -> 0.02"));
   /* every record after it differs from the log (the load is twice as heavy) */
   assert_int_equal(num_after(g_out, "bit for bit: "), FA.n - (int)((want - FA.step[0]) / 10));
+  /* the same in the real-time run */
+  want = first_out_after(&FC, FC.k0);
+  assert_int_equal(replay("resim", wpath("c.lcmlog"), "--set", "load.J=0.02", "--quiet", NULL), 1);
+  got = num_after(g_out, "first divergence: step ");
+  printf("real-time run, --set load.J=0.02: first divergence reported at step %lld; expected %lld (first non-zero "
+         "input at step %lld)\n", got, (long long)want, (long long)FC.k0);
+  assert_int_equal(got, want);
+  want = first_out_after(&FA, FA.k0);
   /* --set to the logged value: a no-op, still bit for bit */
   assert_int_equal(replay("resim", wpath("a.lcmlog"), "--set", "load.J=0.01", "--quiet", NULL), 0);
   /* a change of 1 part in 1e9: bit for bit it diverges at the same step, within rtol 1e-6 it
@@ -553,12 +581,12 @@ static void test_bad(void **state) {
   /* truncated inside a record: what is there agrees, but it is no full verification */
   long size = file_size(a);
   cut_log(a, wpath("cut.lcmlog"), size / 2 + 13);
-  static facts FC;
-  read_facts(wpath("cut.lcmlog"), &FC);
+  static facts FT;
+  read_facts(wpath("cut.lcmlog"), &FT);
   assert_int_equal(replay("resim", wpath("cut.lcmlog"), "--quiet", NULL), 2);
   assert_non_null(strstr(g_err, "truncated"));
   assert_non_null(strstr(g_out, "0 differences"));
-  assert_int_equal(num_after(g_out, "compared "), FC.n);
+  assert_int_equal(num_after(g_out, "compared "), FT.n);
   /* a divergence outranks the damage */
   assert_int_equal(replay("resim", wpath("cut.lcmlog"), "--set", "load.J=0.02", "--quiet", NULL), 1);
   /* cut inside the RUN record itself, empty, garbage, candump, missing */
@@ -598,7 +626,7 @@ int main(int argc, char **argv) {
     fprintf(stderr, "usage: test_p_replay_resim record PORT | exact | set | diff | bad\n");
     return 2;
   }
-  const char *c = argv[1];
+  const char *c = g_case = argv[1];
   g_work = getenv("HK_WORK") ? getenv("HK_WORK") : ".";
   snprintf(g_url, sizeof g_url, "udpm://239.255.76.67:%d?ttl=0", argc > 2 ? atoi(argv[2]) : 7751);
   signal(SIGPIPE, SIG_IGN);

@@ -400,7 +400,7 @@ static void print_damage(const rs_scan *S, const char *who) {
 /* ---- the comparison --------------------------------------------------------------------- */
 
 typedef struct rs_cmp {
-  int n, exact;
+  int n, exact, ntol;
   double rtol;
   char name[RS_MAX_SIG][RS_NAME], unit[RS_MAX_SIG][32];
   double fs[RS_MAX_SIG], tol[RS_MAX_SIG], max_err[RS_MAX_SIG];
@@ -447,6 +447,7 @@ static int cmp_setup(rs_cmp *c, const rs_scan *S, const rs_opts *o, const char *
     }
     c->tol[i] = o->tol_val[k];
   }
+  c->ntol = o->ntol;
   return 0;
 }
 
@@ -490,7 +491,7 @@ static void print_tol(const rs_cmp *c, FILE *f) {
   if (c->exact)
     fprintf(f, "bit for bit");
   else
-    fprintf(f, "within tolerance (rtol %g of each signal's full scale%s)", c->rtol, c->rtol == 0 ? ", --tol as given" : "");
+    fprintf(f, "within tolerance (rtol %g of each signal's full scale; --tol for %d)", c->rtol, c->ntol);
 }
 
 static void print_first(const rs_cmp *c, const char *what_a, const char *what_b, FILE *f) {
@@ -602,8 +603,11 @@ static void resim_usage(FILE *f) {
           "Comparison: bit for bit when the log's scalar build is this build's and no --tol/--rtol is\n"
           "given (--set keeps it bit for bit: the first step the change touches is reported); else\n"
           "within tolerances, by default rtol %g of full scale between double and float, %g when\n"
-          "either is fixed. Reported: the first divergence (step, t, signal as named in <P>DESC, both\n"
-          "values, the difference) and a summary (periods compared, max error per signal).\n"
+          "either is fixed. Quantised outputs (an encoder's angle, speed and count) can differ by one\n"
+          "quantum between builds where the angle sits on a cell edge: give them --tol of one quantum\n"
+          "(servo, float log in a double build: --tol theta_enc=0.001534 --tol w_enc=1.534).\n"
+          "Reported: the first divergence (step, t, signal as named in <P>DESC, both values, the\n"
+          "difference) and a summary (periods compared, max error per signal).\n"
           "Refused (exit 2): no RUN record, a plant or method not in this build, a parameter table or\n"
           "input/output list different from this build's plant, a candump log. A run started with\n"
           "--init (initial states are not in RUN) diverges from the first step.\n"
@@ -718,14 +722,20 @@ static int rebuild(const rs_run *r, const rs_scan *S, const rs_opts *o) {
         return 2;
       }
   SYS.t0 = r->t0;
-  /* the inputs as the run started them (the runner applied them before the first step) */
+  /* the inputs as the run started them: the runner applied them before the first step unless
+   * they were the plant's own (a run with LCM off); re-applying those could move them by an
+   * ulp through the SI scale, so an input already on its logged value is left alone */
   memset(&EX, 0, sizeof EX);
   EX.sys = &SYS;
-  hk_px_msg in;
+  hk_px_msg now, in;
   memset(&in, 0, sizeof in);
   in.n = (uint32_t)SYS.n_ext_in;
-  for (int e = 0; e < SYS.n_ext_in; e++) in.v[e] = r->in_val[e];
-  hk_px_apply(&EX, &in);
+  for (int e = 0; e < SYS.n_ext_in; e++) {
+    int sg = SYS.ext_in_sig[e];
+    now.v[e] = hk_to_double(SYS.sig[sg]) * SYS.sig_scale[sg];
+    in.v[e] = r->in_val[e];
+  }
+  if (memcmp(now.v, in.v, sizeof(double) * in.n) != 0) hk_px_apply(&EX, &in);
   return 0;
 }
 
