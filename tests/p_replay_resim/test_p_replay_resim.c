@@ -610,6 +610,48 @@ static void test_bad(void **state) {
   assert_int_equal(replay("resim", wpath("nonexistent.lcmlog"), NULL), 2);
   assert_non_null(strstr(g_err, "cannot open"));
   assert_int_equal(replay("diff", a, wpath("nonexistent.lcmlog"), NULL), 2);
+  /* damaged in the middle (40 bytes overwritten): the reader resynchronises on the next sync
+   * word; what is lost (an OUTPUTS, an INPUTS record) makes it a partial result (2) or, if an
+   * input went missing, a divergence (1): either way said, never a crash */
+  cut_log(a, wpath("damaged.lcmlog"), size);
+  f = fopen(wpath("damaged.lcmlog"), "r+b");
+  assert_non_null(f);
+  fseek(f, size / 3, SEEK_SET);
+  uint32_t w = 0; /* the next record header (LCM logs carry no checksum: hit a header) */
+  int ch;
+  while ((ch = fgetc(f)) != EOF && w != 0xEDA1DA01u) w = w << 8 | (uint32_t)ch;
+  assert_true(w == 0xEDA1DA01u);
+  long at = ftell(f) - 5;
+  fseek(f, at, SEEK_SET);
+  for (int k = 0; k < 40; k++) fputc(0x5a, f);
+  fclose(f);
+  printf("40 bytes overwritten at byte %ld (a record header)\n", at + 1);
+  int rc = replay("resim", wpath("damaged.lcmlog"), "--quiet", NULL);
+  assert_true(rc == 1 || rc == 2);
+  assert_non_null(strstr(g_err, "the log is damaged"));
+  /* a RUN record whose first string claims 2 GB: refused before lcm-gen's decode mallocs it */
+  {
+    lcm_eventlog_t *in = lcm_eventlog_create(a, "r"), *out = lcm_eventlog_create(wpath("bigstr.lcmlog"), "w");
+    assert_non_null(in);
+    assert_non_null(out);
+    lcm_eventlog_event_t *e;
+    while ((e = lcm_eventlog_read_next_event(in)) != NULL) {
+      if (!strcmp(e->channel, PREFIX "RUN")) {
+        uint8_t *d = (uint8_t *)e->data;
+        d[8] = 0x7f, d[9] = 0xff, d[10] = 0xff, d[11] = 0xff;
+      }
+      assert_int_equal(lcm_eventlog_write_event(out, e), 0);
+      lcm_eventlog_free_event(e);
+    }
+    lcm_eventlog_destroy(in);
+    lcm_eventlog_destroy(out);
+  }
+  assert_int_equal(replay("resim", wpath("bigstr.lcmlog"), NULL), 2);
+  assert_non_null(strstr(g_err, "does not decode as run_info_t"));
+  assert_non_null(strstr(g_err, "no run_info_t record"));
+  /* another prefix than the log's */
+  assert_int_equal(replay("resim", a, "--prefix", "XX_", NULL), 2);
+  assert_non_null(strstr(g_err, "no run_info_t record (XX_RUN with --prefix"));
   /* options */
   assert_int_equal(replay("resim", a, "--set", "nope.x=1", NULL), 2);
   assert_non_null(strstr(g_err, "servo has no parameter nope.x"));

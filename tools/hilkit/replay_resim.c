@@ -324,9 +324,10 @@ static int scan(hk_rlog *R, rs_scan *S, const char *path, const rs_opts *o, cons
     if (!decode_values(&ev, &is_cmd, &step, &t, &n, v)) continue;
     if (!S->run.have && need_run) {
       fprintf(stderr,
-              "hilkit replay %s: %s: no run_info_t record (<prefix>RUN, the first event hilkit run --log writes) "
+              "hilkit replay %s: %s: no run_info_t record (%sRUN%s, the first event hilkit run --log writes) "
               "before the first %s record (%s, byte %llu): not a log of hilkit run, or its start is missing\n",
-              who, path, chan, ch, (unsigned long long)ev.offset);
+              who, path, o->prefix ? o->prefix : "<prefix>", o->prefix ? " with --prefix " : "",
+              chan, ch, (unsigned long long)ev.offset);
       hk_rlog_close(R);
       return 2;
     }
@@ -367,9 +368,10 @@ static int scan(hk_rlog *R, rs_scan *S, const char *path, const rs_opts *o, cons
   S->resyncs = R->resyncs;
   hk_rlog_close(R);
   if (need_run && !S->run.have) {
-    fprintf(stderr, "hilkit replay %s: %s: no run_info_t record (<prefix>RUN%s%s): not a log of hilkit run --log, "
+    fprintf(stderr, "hilkit replay %s: %s: no run_info_t record (%sRUN%s): not a log of hilkit run --log, "
                     "or its start is missing (%llu events read)\n",
-            who, path, o->prefix ? ", prefix " : "", o->prefix ? o->prefix : "", (unsigned long long)R->events);
+            who, path, o->prefix ? o->prefix : "<prefix>", o->prefix ? " with --prefix" : "",
+            (unsigned long long)R->events);
     return 2;
   }
   if (S->recs == 0) {
