@@ -331,6 +331,12 @@ static void print_run(FILE *o, runview *v) {
   }
 }
 
+static int by_id(const void *a, const void *b) {
+  const canid *x = *(const canid *const *)a, *y = *(const canid *const *)b;
+  uint32_t u = x->id & 0x1FFFFFFFu, v = y->id & 0x1FFFFFFFu;
+  return u < v ? -1 : u > v ? 1 : (x->id > y->id) - (x->id < y->id);
+}
+
 static void usage(FILE *f) {
   fprintf(f,
           "usage: hilkit replay info LOG\n"
@@ -389,7 +395,8 @@ int hk_replay_info(int argc, char **argv) {
   channel *ch = calloc(HK_INFO_MAX_CH + 1, sizeof *ch);
   canid *ids = calloc(HK_INFO_MAX_IDS, sizeof *ids);
   runview *v = calloc(1, sizeof *v);
-  if (!r || !ch || !ids || !v) {
+  canid **order = calloc(HK_INFO_MAX_IDS, sizeof *order);
+  if (!r || !ch || !ids || !v || !order) {
     fprintf(stderr, "hilkit replay info: out of memory\n");
     return 4;
   }
@@ -400,6 +407,7 @@ int hk_replay_info(int argc, char **argv) {
     free(ch);
     free(ids);
     free(v);
+    free(order);
     return 4;
   }
   ch[HK_INFO_MAX_CH].name = "(other channels)";
@@ -480,9 +488,13 @@ int hk_replay_info(int argc, char **argv) {
     if (C->type_mixed) fprintf(o, "  messages of another type: %" PRIu64 "\n", C->type_mixed);
     if (C->undecodable) fprintf(o, "  messages that do not decode: %" PRIu64 "\n", C->undecodable);
     if (r->kind == HK_RLOG_CANDUMP) {
-      for (int j = 0; j < HK_INFO_MAX_IDS; j++) {
-        canid *e = &ids[j];
-        if (!e->used || e->iface != i) continue;
+      /* this interface's ids in ascending order */
+      int n_of = 0;
+      for (int j = 0; j < HK_INFO_MAX_IDS; j++)
+        if (ids[j].used && ids[j].iface == i) order[n_of++] = &ids[j];
+      qsort(order, (size_t)n_of, sizeof order[0], by_id);
+      for (int j = 0; j < n_of; j++) {
+        canid *e = order[j];
         uint32_t id = e->id & 0x1FFFFFFFu;
         const char *fl = e->id & 0x20000000u ? " error" : e->id & 0x40000000u ? " remote" : "";
         if (e->id & 0x80000000u) fprintf(o, "  id %08" PRIX32 "%s\n", id, fl);
@@ -509,6 +521,7 @@ int hk_replay_info(int argc, char **argv) {
   }
   free(ch);
   free(ids);
+  free(order);
   free(v);
   free(r);
   return rc;
