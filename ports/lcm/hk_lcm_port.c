@@ -250,7 +250,12 @@ static void *io_main(void *arg) {
     for (int i = 0; i < HK_PX_MBOX_CAP && hk_px_mbox_pop(p->cfg.out, &q); i++) publish(p, &q);
     if (p->cfg.desc && p->cfg.desc_ms > 0 && mono_ns() >= p->desc_next) {
       publish_desc(p);
-      p->desc_next = mono_ns() + (int64_t)p->cfg.desc_ms * 1000000;
+      /* until the first command, every 20 ms: a controller that binds signals by name and
+       * started after the first DESC learns them during the start-up handshake */
+      int ms = atomic_load_explicit(&p->c[CI(rx_cmd)], memory_order_relaxed) == 0 && p->cfg.desc_ms > 20
+                   ? 20
+                   : p->cfg.desc_ms;
+      p->desc_next = mono_ns() + (int64_t)ms * 1000000;
     }
     /* sleep until a datagram, a kick from the real-time side (hk_lcm_port_kick) or poll_ms */
     fds[0].revents = fds[1].revents = 0;

@@ -607,6 +607,32 @@ static uint64_t read_seq(const char *path, uint64_t first) {
   return j;
 }
 
+/* read a recorded file back: frames of strictly increasing numbers, each with its name and
+ * absolute time; returns the count (a file cut back after a failed write can take a later,
+ * smaller batch that fits again, so numbers may jump where frames were lost) */
+static uint64_t read_increasing(const char *path) {
+  assert_int_equal(hk_cd_reader_open(&RD, path), HK_OK);
+  hk_cd_frame f;
+  char ifn[HK_CD_IFNAME_MAX + 1];
+  uint64_t j = 0;
+  long long last = -1;
+  while (hk_cd_reader_next(&RD, &f, ifn)) {
+    long long i = cd_seq_of(&f);
+    hk_cd_frame e;
+    cd_seq_frame((uint64_t)(i < 0 ? 0 : i), &e);
+    if (i <= last || f.t_ns + RD.t0_ns != e.t_ns || strcmp(ifn, NAMES[e.iface]) != 0) {
+      print_error("%s: line %llu: frame %lld after %lld\n", path, (unsigned long long)RD.c.lines, i, last);
+      fail();
+    }
+    last = i;
+    j++;
+  }
+  assert_int_equal(RD.c.bad, 0);
+  assert_int_equal(RD.c.read_errors, 0);
+  hk_cd_reader_close(&RD);
+  return j;
+}
+
 #define RR_N 50000u
 
 static void *rr_producer(void *arg) {
@@ -793,7 +819,8 @@ static void test_rec_write_errors(void **state) {
   assert_int_equal(c.written, 0);
   assert_int_equal(c.lost, 100);
   assert_true(c.write_errors >= 1);
-  /* a file size limit: a batch written in part is cut back to the last whole batch */
+  /* a file size limit: a batch written in part is cut back to the last whole batch (and a
+   * later, smaller batch may fit again: the frames stay whole and in order, the rest lost) */
   char path[256];
   pid_t pid = fork_rec(path, sizeof path, "fsize.log");
   if (pid == 0) {
@@ -826,7 +853,8 @@ static void test_rec_write_errors(void **state) {
   fseek(fp, -1, SEEK_END);
   assert_int_equal(fgetc(fp), '\n');
   fclose(fp);
-  uint64_t n = read_seq(path, 0);
+  /* whole lines only, frames in order; a later batch may have fitted after a cut-back */
+  uint64_t n = read_increasing(path);
   assert_true(n > 0);
   assert_int_equal(RD.c.lines, n);
   printf("file size limit: %llu whole lines in %lld bytes\n", (unsigned long long)n, size);

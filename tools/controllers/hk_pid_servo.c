@@ -78,6 +78,7 @@ static lcm_t *g_lcm;
 static char g_ch_cmd[96];
 static int g_in_theta; /* index of theta_enc in outputs_t.value */
 static int g_n_in = 1, g_in_u;
+static int g_bound = 1; /* 0: --y/--u named: no answer until DESC has bound them */
 static double g_safe[HILKIT_COMMAND_T_MAX_VALUES];
 static uint8_t g_buf[HK_LCM_COMMAND_SIZE];
 static int g_done;
@@ -98,6 +99,8 @@ static void on_outputs(const lcm_recv_buf_t *rb, const char *ch, void *user) {
   hilkit_outputs_t o;
   if (hk_lcm_decode_outputs(rb->data, (int)rb->data_size, &o) < 0 || o.n <= g_in_theta)
     return;
+  if (!g_bound)
+    return; /* the names asked for are not bound yet: the plant re-sends until answered */
   if (o.step <= g_last_step) {
     S.dups++;
     return;
@@ -144,6 +147,7 @@ static void on_desc(const lcm_recv_buf_t *rb, const char *ch, void *user) {
   if (th >= 0 && ui >= 0 && d.n_in >= 1) {
     g_in_theta = th;
     g_in_u = ui;
+    g_bound = 1;
     g_n_in = d.n_in;
     for (int k = 0; k < d.n_in; k++)
       g_safe[k] = d.in_safe[k];
@@ -200,8 +204,8 @@ int main(int argc, char **argv) {
     if (!strcmp(a, "--url")) O.url = v;
     else if (!strcmp(a, "--prefix")) O.prefix = v;
     else if (!strcmp(a, "--ref")) ok = parse_ref(v);
-    else if (!strcmp(a, "--y")) O.y_name = v;
-    else if (!strcmp(a, "--u")) O.u_name = v;
+    else if (!strcmp(a, "--y")) O.y_name = v, g_bound = 0;
+    else if (!strcmp(a, "--u")) O.u_name = v, g_bound = 0;
     else if (!(ok = num(v, &x))) {}
     else if (hk_pid_law_option(&L, a, x, &ok)) {}
     else if (!strcmp(a, "--t")) ok = (O.t_stop = x) >= 0.0;
