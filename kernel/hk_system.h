@@ -189,6 +189,10 @@ static inline void hk_sys_set_input(hk_system *s, int i, hk_real v) {
 }
 /** External output i (per-unit value) as of the last step1 or step. */
 static inline hk_real hk_sys_get_output(const hk_system *s, int i) { return s->sig[s->ext_out_sig[i]]; }
+/** External output i in SI: its per-unit value times the signal's scale (what ports send). */
+static inline double hk_sys_get_output_si(const hk_system *s, int i) {
+  return hk_to_double(s->sig[s->ext_out_sig[i]]) * s->sig_scale[s->ext_out_sig[i]];
+}
 /** Signal i (per-unit value). */
 static inline hk_real hk_sys_signal(const hk_system *s, int i) { return s->sig[i]; }
 /** State i (per-unit value). */

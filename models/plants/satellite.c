@@ -23,11 +23,9 @@ static hk_status build(hk_system *s) {
   if (st == HK_OK) st = hk_sys_input(s, "tau2", "sat.tau2");
   if (st == HK_OK) st = hk_sys_input(s, "tau3", "sat.tau3");
   static const char *const ys[] = {"q0", "q1", "q2", "q3", "w1", "w2", "w3", "roll", "pitch", "yaw"};
-  for (int i = 0; i < 10 && st == HK_OK; i++) {
-    char from[16] = "sat.";
-    for (int k = 0; ys[i][k] && k < 10; k++) from[4 + k] = ys[i][k];
-    st = hk_sys_output(s, ys[i], from);
-  }
+  static const char *const from[] = {"sat.q0", "sat.q1", "sat.q2", "sat.q3",   "sat.w1",
+                                      "sat.w2", "sat.w3", "sat.roll", "sat.pitch", "sat.yaw"};
+  for (int i = 0; i < 10 && st == HK_OK; i++) st = hk_sys_output(s, ys[i], from[i]);
   return st;
 }
 

@@ -194,7 +194,7 @@ void hk_px_outputs(const hk_px_exec *ex, hk_px_msg *msg) {
   msg->n = (uint32_t)s->n_ext_out;
   msg->flags = 0;
   for (int i = 0; i < s->n_ext_out && i < HK_PX_MAX_SIG; i++)
-    msg->v[i] = hk_to_double(hk_sys_get_output(s, i)) * s->sig_scale[s->ext_out_sig[i]];
+    msg->v[i] = hk_sys_get_output_si(s, i);
 }
 
 static void set_inputs_si(hk_system *s, const double *v, int n) {

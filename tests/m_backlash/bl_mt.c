@@ -8,7 +8,7 @@ static void read_state(const hk_mt_scenario *sc, bl_sample *s) {
   const hk_model_class *c = sc->cls;
   s->t = hk_sys_time(sys);
   for (int i = 0; i < c->ny; i++)
-    s->y[i] = hk_to_double(hk_sys_get_output(sys, i)) * sys->sig_scale[sys->ext_out_sig[i]];
+    s->y[i] = hk_sys_get_output_si(sys, i);
   for (int i = 0; i < c->nx; i++)
     s->x[i] = hk_to_double(hk_sys_state(sys, i)) * hk_model_xscale(c, sys->m[0].data, i);
 }

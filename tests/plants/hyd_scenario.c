@@ -52,7 +52,7 @@ int hs_run(const hs_case *c, hk_system *s, hk_method m, double h, hs_trace *tr) 
       int j = (int)(k / every);
       if (j >= HS_NS_MAX) break;
       for (int q = 0; q < c->nc; q++) {
-        double y = hk_to_double(hk_sys_get_output(s, oi[q])) * s->sig_scale[s->ext_out_sig[oi[q]]];
+        double y = hk_sys_get_output_si(s, oi[q]);
         if (!isfinite(y)) {
           tr->t_fail = t;
           return 0;
@@ -67,7 +67,7 @@ int hs_run(const hs_case *c, hk_system *s, hk_method m, double h, hs_trace *tr) 
       return 0;
     }
     hk_sys_update_outputs(s);
-    double w = hk_to_double(hk_sys_get_output(s, oi[c->chat])) * s->sig_scale[s->ext_out_sig[oi[c->chat]]];
+    double w = hk_sys_get_output_si(s, oi[c->chat]);
     double dw = w - w_prev;
     alt = (k > 0 && fabs(dw) > c->chat_thr && dw * dw_prev < 0) ? alt + 1 : 0;
     if (alt > tr->alt_max) tr->alt_max = alt;

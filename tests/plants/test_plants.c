@@ -67,7 +67,7 @@ static void test_every_plant_runs(void **state) {
 static double out(const char *name) {
   int o = hk_sys_find_output(&sys, name);
   assert_true(o >= 0);
-  return hk_to_double(hk_sys_get_output(&sys, o)) * sys.sig_scale[sys.ext_out_sig[o]];
+  return hk_sys_get_output_si(&sys, o);
 }
 
 static void run_for(double t) {

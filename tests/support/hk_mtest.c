@@ -59,7 +59,7 @@ static void record(const hk_mt_scenario *sc, hk_mt_trace *tr) {
   int k = tr->n++;
   tr->t[k] = hk_sys_time(s);
   for (int i = 0; i < c->ny; i++)
-    tr->v[k][i] = hk_to_double(hk_sys_get_output(s, i)) * s->sig_scale[s->ext_out_sig[i]];
+    tr->v[k][i] = hk_sys_get_output_si(s, i);
   for (int i = 0; i < c->nx; i++)
     tr->v[k][c->ny + i] = hk_to_double(hk_sys_state(s, i)) * hk_model_xscale(c, s->m[0].data, i);
 }

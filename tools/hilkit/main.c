@@ -292,7 +292,7 @@ static void write_row(FILE *f, hk_system *s) {
     fprintf(f, ",%.17g", hk_to_double(hk_sys_state(s, q)) * scale);
   }
   for (int o = 0; o < s->n_ext_out; o++)
-    fprintf(f, ",%.17g", hk_to_double(hk_sys_get_output(s, o)) * s->sig_scale[s->ext_out_sig[o]]);
+    fprintf(f, ",%.17g", hk_sys_get_output_si(s, o));
   fputc('\n', f);
 }
 
