@@ -44,21 +44,16 @@ fi
 base=/usr/bin/python3
 [ -x "$base" ] || base=$(command -v python3 || true)
 if [ -z "$base" ] || ! "$base" -c "import venv, ensurepip" 2>/dev/null; then
-  if ! command -v apt-get >/dev/null; then
-    echo "pyenv.sh: no python3 with venv here and no apt-get: install python3-venv by hand" >&2
-    exit 1
-  fi
-  sudo=""
-  [ "$(id -u)" -eq 0 ] || sudo="sudo"
-  echo "pyenv.sh: installing python3 python3-venv" >&2
-  $sudo env DEBIAN_FRONTEND=noninteractive apt-get update -q >/dev/null
-  $sudo env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends \
-    python3 python3-venv >/dev/null
+  . tools/hk_apt.sh
+  hk_apt_init pyenv.sh
+  hk_apt_install python3 python3-venv || { echo "pyenv.sh: then rerun: bash tools/pyenv.sh" >&2; exit 1; }
   base=/usr/bin/python3
 fi
 rm -rf "$dir"
 "$base" -m venv "$dir"
-"$py" -m pip install -q --disable-pip-version-check $pins >&2
+"$py" -m pip install -q --disable-pip-version-check $pins >&2 ||
+  { echo "pyenv.sh: pip install of $pins into $dir failed (no network to PyPI, or a proxy pip does not trust?)" >&2
+    echo "  fix: make '$py -m pip install $pins' work (network, pip.conf), then rerun bash tools/pyenv.sh" >&2; exit 1; }
 need=$(missing)
 if [ -n "$need" ]; then
   echo "pyenv.sh: $py cannot import$need after installing it" >&2

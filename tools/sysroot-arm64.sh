@@ -3,8 +3,8 @@
 # it needs at run time (glib and its dependencies) into DIR (default build/sysroot-arm64, where
 # cmake/toolchains/aarch64-linux.cmake looks), for the aarch64-linux preset's LCM port and tests.
 # arm64 packages cannot be co-installed with the amd64 ones, so nothing is installed: a private
-# apt state (arch arm64 only, the machine's Debian mirrors, empty dpkg status, in a temporary
-# directory) downloads the .deb files, and `dpkg -x` unpacks them. The machine's dpkg and apt
+# apt state (tools/hk_apt.sh: arch arm64 only, the machine's Debian mirrors and keyrings, empty
+# dpkg status, in a temporary directory) downloads the .deb files, and `dpkg -x` unpacks them. The machine's dpkg and apt
 # configuration are left untouched. libc, libgcc_s and ld.so come from the cross toolchain
 # (/usr/aarch64-linux-gnu, libc6-dev-arm64-cross), so those packages are left out.
 # Idempotent: a complete DIR (its .hk-sysroot stamp) is kept as it is; delete DIR to refresh.
@@ -13,7 +13,9 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 dir=${1:-$root/build/sysroot-arm64}
 lib=usr/lib/aarch64-linux-gnu
 cross=/usr/aarch64-linux-gnu/lib
-die() { echo "sysroot-arm64.sh: $*" >&2; exit 1; }
+. "$root/tools/hk_apt.sh"
+hk_apt_init sysroot-arm64.sh
+die() { hk_fail "$1" "${2:-see the message above, then rerun bash tools/sysroot-arm64.sh}"; exit 1; }
 
 if [ -f "$dir/.hk-sysroot" ] && [ -e "$dir/$lib/liblcm.so.1" ] && [ -f "$dir/usr/include/lcm/lcm.h" ]; then
   exit 0
@@ -26,50 +28,18 @@ readelf=$(command -v aarch64-linux-gnu-readelf || command -v readelf || true)
 
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-mkdir -p "$tmp/lists/partial" "$tmp/cache/archives/partial" "$tmp/parts" "$tmp/prefs" "$tmp/debs"
-: >"$tmp/status"
+mkdir -p "$tmp/debs"
 
-# the machine's Debian sources (one-line and deb822 formats), main component only, arm64 only;
-# third-party repositories are left out (they need not serve arm64)
-key=/usr/share/keyrings/debian-archive-keyring.gpg
-opt="arch=arm64"
-[ -f "$key" ] && opt="$opt signed-by=$key"
-debian_uri='^[a-z+]+://[^ ]*/debian(-security)?/?$'
-{
-  for f in /etc/apt/sources.list /etc/apt/sources.list.d/*.list; do
-    [ -f "$f" ] || continue
-    awk -v re="$debian_uri" '$1 == "deb" { i = 2; if ($2 ~ /^\[/) { while ($i !~ /\]$/) i++; i++ }
-      if ($i ~ re) print $i, $(i + 1) }' "$f"
-  done
-  for f in /etc/apt/sources.list.d/*.sources; do
-    [ -f "$f" ] || continue
-    awk -v re="$debian_uri" 'BEGIN { RS = ""; FS = "\n" }
-      { types = uris = suites = ""
-        for (k = 1; k <= NF; k++) {
-          if ($k ~ /^Types:/) types = $k; else if ($k ~ /^URIs:/) uris = $k
-          else if ($k ~ /^Suites:/) suites = $k
-          else if ($k ~ /^Enabled: *no/) types = "" }
-        if (types !~ /[ :]deb( |$)/) next
-        nu = split(uris, u, " "); ns = split(suites, s, " ")
-        for (a = 2; a <= nu; a++) if (u[a] ~ re) for (b = 2; b <= ns; b++) print u[a], s[b] }' "$f"
-  done
-} | sort -u >"$tmp/suites"
-while read -r uri suite; do echo "deb [$opt] $uri $suite main"; done <"$tmp/suites" >"$tmp/sources.list"
-if [ ! -s "$tmp/sources.list" ]; then
+# a private apt state on the machine's Debian sources (one-line and deb822 formats, their
+# keyrings), arm64 only; third-party and Ubuntu repositories are left out (they need not serve
+# arm64 at those addresses)
+if ! hk_apt_private "$tmp" deb debian-only; then
   suite=$(. /etc/os-release && echo "${VERSION_CODENAME:-bookworm}")
-  echo "http://deb.debian.org/debian $suite" >"$tmp/suites"
-  echo "deb [$opt] http://deb.debian.org/debian $suite main" >"$tmp/sources.list"
+  key=/usr/share/keyrings/debian-archive-keyring.gpg
+  echo "deb [signed-by=$key] http://deb.debian.org/debian $suite main" >"$tmp/sources.list"
 fi
-
-apt_opts=(-q -o APT::Architecture=arm64 -o APT::Architectures=arm64
-  -o Dir::State::Lists="$tmp/lists" -o Dir::Cache="$tmp/cache" -o Dir::State::status="$tmp/status"
-  -o Dir::Etc::SourceList="$tmp/sources.list" -o Dir::Etc::SourceParts="$tmp/parts"
-  -o Dir::Etc::Preferences="$tmp/prefs/none" -o Dir::Etc::PreferencesParts="$tmp/prefs"
-  -o Debug::NoLocking=1 -o Acquire::Languages=none
-  -o Acquire::IndexTargets::deb::DEP-11::DefaultEnabled=false
-  -o Acquire::IndexTargets::deb::DEP-11-icons::DefaultEnabled=false
-  -o Acquire::IndexTargets::deb::DEP-11-icons-small::DefaultEnabled=false)
-[ "$(id -u)" -eq 0 ] && apt_opts+=(-o APT::Sandbox::User=root)
+apt_opts=("${HK_APT_OPTS[@]}" -o APT::Architecture=arm64 -o APT::Architectures=arm64)
+awk '{ for (i = 2; i < NF; i++) if ($i ~ /:\/\//) { print $i " " $(i + 1); break } }' "$tmp/sources.list" >"$tmp/suites"
 echo "sysroot-arm64.sh: arm64 package lists from $(paste -sd, "$tmp/suites")" >&2
 apt-get "${apt_opts[@]}" update >"$tmp/update.log" 2>&1 ||
   { cat "$tmp/update.log" >&2; die "apt-get update of the arm64 lists failed"; }

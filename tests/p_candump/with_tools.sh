@@ -7,16 +7,9 @@ set -euo pipefail
 dir=$1
 shift
 if ! command -v log2long >/dev/null || ! command -v log2asc >/dev/null; then
-  if ! command -v apt-get >/dev/null; then
-    echo "with_tools.sh: no log2long/log2asc and no apt-get: install can-utils by hand" >&2
-    exit 1
-  fi
-  sudo=""
-  [ "$(id -u)" -eq 0 ] || sudo="sudo"
-  echo "with_tools.sh: installing can-utils" >&2
-  $sudo env DEBIAN_FRONTEND=noninteractive apt-get update -q >/dev/null
-  $sudo env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends \
-    can-utils >/dev/null
+  . "$(dirname "$0")/../../tools/hk_apt.sh"
+  hk_apt_init with_tools.sh
+  hk_apt_install can-utils || exit 1
 fi
 HK_PYTHON=$(bash "$(dirname "$0")/../../tools/pyenv.sh" "$dir")
 export HK_PYTHON

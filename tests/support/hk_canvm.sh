@@ -90,22 +90,10 @@ while (($#)); do
 done
 
 # ---- packages (apt, idempotent; sudo only when not root) ---------------------------------------
-sudo=""
-[ "$(id -u)" -eq 0 ] || sudo="sudo"
-apt_install() {
-  local missing=() p
-  for p in "$@"; do
-    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-  done
-  [ ${#missing[@]} -eq 0 ] && return 0
-  command -v apt-get >/dev/null || unavailable "missing ${missing[*]} and no apt-get"
-  log "apt-get install ${missing[*]}"
-  $sudo env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends \
-    "${missing[@]}" >/dev/null 2>&1 ||
-    { $sudo env DEBIAN_FRONTEND=noninteractive apt-get update -q >/dev/null &&
-      $sudo env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends \
-        "${missing[@]}" >/dev/null; } || unavailable "apt-get install ${missing[*]} failed"
-}
+. "$repo/tools/hk_apt.sh"
+hk_apt_init hk_canvm.sh # sbin on PATH: depmod (kmod) lives in /usr/sbin
+sudo=("${hk_sudo[@]}")
+apt_install() { hk_apt_install "$@" || unavailable "apt-get install $* failed"; }
 apt_install qemu-system-x86 busybox-static cpio kmod gzip
 
 # ---- kernel: the package linux-image-amd64 depends on, extracted once -------------------------
@@ -115,7 +103,7 @@ mkdir -p "$DIR"
 kpkg() { apt-cache depends linux-image-amd64 2>/dev/null | awk '/Depends: linux-image-[0-9]/{print $2; exit}'; }
 KPKG=$(kpkg)
 if [ -z "$KPKG" ]; then
-  $sudo env DEBIAN_FRONTEND=noninteractive apt-get update -q >/dev/null 2>&1 || true
+  "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update -q >/dev/null 2>&1 || true
   KPKG=$(kpkg)
 fi
 [ -n "$KPKG" ] || unavailable "apt-cache knows no linux-image-amd64 (not Debian?)"
@@ -146,7 +134,7 @@ resolve_mods() {
     if ! ls "$DIR"/deb/"$KPKG"_*.deb >/dev/null 2>&1; then
       chown _apt "$DIR/deb" 2>/dev/null || true # apt-get download's sandbox user, when root
       (cd "$DIR/deb" && { apt-get download "$KPKG" >/dev/null 2>&1 ||
-        { $sudo env DEBIAN_FRONTEND=noninteractive apt-get update -q >/dev/null 2>&1 &&
+        { "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update -q >/dev/null 2>&1 &&
           apt-get download "$KPKG" >/dev/null 2>&1; }; }) || unavailable "apt-get download $KPKG failed"
     fi
     dpkg -x "$DIR"/deb/"$KPKG"_*.deb "$KROOT"
