@@ -105,6 +105,115 @@ typedef struct hk_model_class {
   hk_setstep_fn set_step;      /**< optional: told the step h at finalize */
 } hk_model_class;
 
+/* ---- declaring a model's variables once ------------------------------------------------
+ * A model lists its variables once, in its header, as X-macro lists named after the upper-case
+ * class name (the pattern of MuJoCo's mjxmacro.h), one entry per variable in table order:
+ *   #define HK_DC_MOTOR_X(X) X(i_a, "A", -100, 100, 0, 1, HK_X_OTHER) ... states: name, unit, min, max,
+ *                                                                          nominal, scale, kind
+ *   #define HK_DC_MOTOR_U(X) X(u_a, "V", -1e4, 1e4, 0, 1) ...     inputs: name, unit, min, max, nominal, scale
+ *   #define HK_DC_MOTOR_Y(X) X(i_a, "A", -1e4, 1e4, 0, 1) ...     outputs: the same columns
+ *   #define HK_DC_MOTOR_P(X) X(R_a, "ohm", 1e-6, 1e6, 1.0) ...    parameters (SI): name, unit, min, max, nominal
+ *   #define HK_DC_MOTOR_D(X) X(theta_m_rev)                       discrete states: name
+ * (an empty list is `#define HK_AC_SUPPLY_P(X)`). From them:
+ *   HK_MODEL_DECLARE(dc_motor, HK_DC_MOTOR)  (header) the index structs behind HK_IX and HK_N,
+ *       the parameter struct hk_dc_motor_params (one double per parameter, table order, the
+ *       layout of the double p[] that init receives), its nominal constant hk_dc_motor_nominal
+ *       and hk_dc_motor_pv (the struct as the const double * of hk_sys_add, type-checked);
+ *   HK_MODEL_TABLES(dc_motor, HK_DC_MOTOR)   (.c) the hk_var tables, the discrete names and
+ *       hk_dc_motor_nominal;
+ *   HK_MODEL_BASE(dc_motor, dc_motor)        (class initialiser) name, cname, size, counts, tables;
+ *   HK_MODEL_SHIMS(dc_motor) / HK_MODEL_FUNCS(dc_motor)  the outputs/derivs wrappers of the
+ *       inline hk_dc_motor_y / hk_dc_motor_dx, and their initialiser fields;
+ *   HK_PARAMS(dc_motor, p)  init's view of p as the struct (pp->R_a, never p[3]);
+ *   HK_IX(dc_motor, x, w_m), HK_NV(dc_motor, p)  an index, a count (integer constant expressions;
+ *       kinds x u y p d).
+ * Models without parameters use HK_MODEL_DECLARE_SIGNALS and HK_MODEL_TABLES_SIGNALS (C has no
+ * empty struct). A duplicate name within one list does not compile.
+ * A plant names only the parameters it changes: it copies the nominal constant and assigns
+ * fields (`hk_dc_motor_params m = hk_dc_motor_nominal; m.R_a = 1.2;`), so every other value is
+ * the one in the model's list. No zero-filling designated initialiser is a source of values
+ * (0.0 is a legal value of many parameters), and no defaults macro is overridden (that trips
+ * -Woverride-init under -Wextra). */
+
+#ifdef __cplusplus
+#define HK_STATIC_ASSERT_(e, m) static_assert(e, m)
+#else
+#define HK_STATIC_ASSERT_(e, m) _Static_assert(e, m)
+#endif
+#define HK_IXF_(n, ...) char n;
+#define HK_IXD_(n) char n;
+#define HK_PFIELD_(n, ...) double n;
+#define HK_XROW_(n, unit, lo, hi, nom, sc, kind) {#n, unit, lo, hi, nom, sc, kind},
+#define HK_SROW_(n, unit, lo, hi, nom, sc) {#n, unit, lo, hi, nom, sc, HK_X_OTHER},
+#define HK_PROW_(n, unit, lo, hi, nom) {#n, unit, lo, hi, nom, 1, HK_X_OTHER},
+#define HK_PNOM_(n, unit, lo, hi, nom) .n = nom,
+#define HK_DROW_(n) #n,
+#define HK_VAR_END_ {NULL, NULL, 0, 0, 0, 0, HK_X_OTHER}
+
+/** Index of variable n of kind k (x, u, y, p, d) in class c's tables. */
+#define HK_IX(c, k, n) ((int)offsetof(struct hk_##c##_##k##ix_, n))
+/** Count of variables of kind k (x, u, y, p, d) of class c. */
+#define HK_NV(c, k) ((int)offsetof(struct hk_##c##_##k##ix_, hk_end_))
+/** Init's typed view of its SI parameters p[np]. */
+#define HK_PARAMS(c, p) ((const hk_##c##_params *)(const void *)(p))
+
+/** Header part without the parameter struct (a class with no parameters). */
+#define HK_MODEL_DECLARE_SIGNALS(c, L)                 \
+  struct hk_##c##_xix_ { L##_X(HK_IXF_) char hk_end_; }; \
+  struct hk_##c##_uix_ { L##_U(HK_IXF_) char hk_end_; }; \
+  struct hk_##c##_yix_ { L##_Y(HK_IXF_) char hk_end_; }; \
+  struct hk_##c##_pix_ { L##_P(HK_IXF_) char hk_end_; }; \
+  struct hk_##c##_dix_ { L##_D(HK_IXD_) char hk_end_; }; \
+  extern const hk_model_class hk_##c##_class
+
+/** Header part: index structs, hk_<c>_params, hk_<c>_nominal, hk_<c>_pv. */
+#define HK_MODEL_DECLARE(c, L)                                                                   \
+  HK_MODEL_DECLARE_SIGNALS(c, L);                                                                \
+  /** c's parameters (SI), in table order. */                                                    \
+  typedef struct hk_##c##_params { L##_P(HK_PFIELD_) } hk_##c##_params;                           \
+  HK_STATIC_ASSERT_(sizeof(hk_##c##_params) == sizeof(double) * (size_t)HK_NV(c, p), #c " params: padding"); \
+  /** The parameter struct as hk_sys_add's const double * (type-checked). */                    \
+  static inline const double *hk_##c##_pv(const hk_##c##_params *p) { return (const double *)(const void *)p; } \
+  /** c's nominal parameters, from its list. */                                                  \
+  extern const hk_##c##_params hk_##c##_nominal
+
+/** .c part without the nominal constant (a class with no parameters). */
+#define HK_MODEL_TABLES_SIGNALS(c, L)                                               \
+  static const hk_var hk_##c##_xt_[] = {L##_X(HK_XROW_) HK_VAR_END_};                \
+  static const hk_var hk_##c##_ut_[] = {L##_U(HK_SROW_) HK_VAR_END_};                \
+  static const hk_var hk_##c##_yt_[] = {L##_Y(HK_SROW_) HK_VAR_END_};                \
+  static const hk_var hk_##c##_pt_[] = {L##_P(HK_PROW_) HK_VAR_END_};                \
+  static const char *const hk_##c##_dn_[] = {L##_D(HK_DROW_) NULL}
+
+/** .c part: the metadata tables, the discrete names and hk_<c>_nominal. */
+#define HK_MODEL_TABLES(c, L)  \
+  HK_MODEL_TABLES_SIGNALS(c, L); \
+  const hk_##c##_params hk_##c##_nominal = {L##_P(HK_PNOM_)}
+
+/** Class initialiser fields of class c whose instance type and inline functions are hk_<stem>. */
+#define HK_MODEL_BASE(c, stem)                                                                   \
+  .name = #c, .cname = #stem, .size = sizeof(hk_##stem), .nx = (uint8_t)HK_NV(c, x),              \
+  .nu = (uint8_t)HK_NV(c, u), .ny = (uint8_t)HK_NV(c, y), .np = (uint8_t)HK_NV(c, p),               \
+  .nd = (uint8_t)HK_NV(c, d), .x = hk_##c##_xt_, .u = hk_##c##_ut_, .y = hk_##c##_yt_,            \
+  .p = hk_##c##_pt_, .d_names = hk_##c##_dn_
+
+/** The class's outputs wrapper around the inline hk_<stem>_y. */
+#define HK_MODEL_Y_SHIM(stem)                                                                    \
+  static void hk_##stem##_outputs_(const void *inst, const hk_real *x, const int32_t *d,         \
+                                   const hk_real *u, hk_real *y) {                               \
+    hk_##stem##_y(inst, x, d, u, y);                                                             \
+  }
+/** The class's derivs wrapper around the inline hk_<stem>_dx. */
+#define HK_MODEL_DX_SHIM(stem)                                                                   \
+  static void hk_##stem##_derivs_(const void *inst, const hk_real *x, const int32_t *d,          \
+                                  const hk_real *u, hk_real *dx) {                               \
+    hk_##stem##_dx(inst, x, d, u, dx);                                                           \
+  }
+/** Both wrappers (a class with states and outputs). */
+#define HK_MODEL_SHIMS(stem) HK_MODEL_Y_SHIM(stem) HK_MODEL_DX_SHIM(stem)
+/** Initialiser fields naming both wrappers. */
+#define HK_MODEL_FUNCS(stem) .outputs = hk_##stem##_outputs_, .derivs = hk_##stem##_derivs_
+
 #if HK_MODEL_MAX_INPUTS > 32
 #error "HK_MODEL_MAX_INPUTS: feedthrough masks are 32 bits"
 #endif

@@ -23,46 +23,17 @@ double hk_dc_armature_energy(const hk_dc_armature *a, const hk_real *x) {
 
 double hk_dc_armature_xscale(const hk_dc_armature *a, int i) { return i == 0 ? a->ib : i == 1 ? a->wb : HK_TURN; }
 
-static const hk_var xs[] = {
-    {"i_a", "A", -100, 100, 0, 1, HK_X_OTHER},     /* per-unit of I_b (xscale) */
-    {"w_m", "rad/s", -100, 100, 0, 1, HK_X_OTHER}, /* per-unit of w_b (xscale) */
-    {"theta_m", "rad", -1, 1, 0, HK_TURN, HK_X_OTHER},
-};
-static const hk_var us[] = {
-    {"u_a", "V", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"T_L", "N m", -1e4, 1e4, 0, 1, HK_X_OTHER},
-};
-static const hk_var ys[] = {
-    {"i_a", "A", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"w_m", "rad/s", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"theta_m", "rad", -0.5, 0.5, 0, HK_TURN, HK_X_OTHER},
-    {"T", "N m", -1e4, 1e4, 0, 1, HK_X_OTHER},
-};
-/* nominal values: the servo4 reference plant of ANCHORS.md */
-static const hk_var ps[] = {
-    {"R_a", "ohm", 1e-6, 1e6, 1.0, 1, HK_X_OTHER},
-    {"L_a", "H", 1e-9, 1e3, 1e-3, 1, HK_X_OTHER},
-    {"K", "N m/A", 1e-9, 1e3, 0.05, 1, HK_X_OTHER},
-    {"J_m", "kg m^2", 1e-12, 1e6, 1e-4, 1, HK_X_OTHER},
-    {"B_m", "N m s/rad", 0, 1e6, 0, 1, HK_X_OTHER},
-    {"U_n", "V", 1e-3, 1e6, 12.0, 1, HK_X_OTHER},
-};
-static const char *const dn[] = {"theta_m_rev"};
+HK_MODEL_TABLES(dc_motor, HK_DC_MOTOR);
 
 static hk_status init(void *inst, const double *p, hk_msg *msg) {
   hk_dc_motor *m = inst;
-  hk_status st = hk_dc_armature_init(&m->a, p[0], p[1], p[2], p[3], p[5], msg);
-  if (st == HK_OK) st = hk_coef_check(&m->b_j, p[4] / p[3], "B_m/J_m", msg);
+  const hk_dc_motor_params *pp = HK_PARAMS(dc_motor, p);
+  hk_status st = hk_dc_armature_init(&m->a, pp->R_a, pp->L_a, pp->K, pp->J_m, pp->U_n, msg);
+  if (st == HK_OK) st = hk_coef_check(&m->b_j, pp->B_m / pp->J_m, "B_m/J_m", msg);
   return st;
 }
 
-static void outputs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *y) {
-  hk_dc_motor_y(inst, x, d, u, y);
-}
-
-static void derivs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *dx) {
-  hk_dc_motor_dx(inst, x, d, u, dx);
-}
+HK_MODEL_SHIMS(dc_motor)
 
 static void partials(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *fx,
                      hk_real *fu, hk_real *yx, hk_real *yu) {
@@ -93,17 +64,11 @@ static double energy(const void *inst, const hk_real *x, const int32_t *d) {
 static double xscale(const void *inst, int i) { return hk_dc_armature_xscale(&((const hk_dc_motor *)inst)->a, i); }
 
 const hk_model_class hk_dc_motor_class = {
-    .name = "dc_motor",
+    HK_MODEL_BASE(dc_motor, dc_motor),
+    HK_MODEL_FUNCS(dc_motor),
     .section = "§3.3 (E5)",
     .header = "motors/dc_motor.h",
-    .cname = "dc_motor",
-    .nx = 3, .nu = 2, .ny = 4, .np = 6, .nd = 1,
-    .x = xs, .u = us, .y = ys, .p = ps,
-    .d_names = dn,
-    .size = sizeof(hk_dc_motor),
     .init = init,
-    .outputs = outputs,
-    .derivs = derivs,
     .partials = partials,
     .update = update,
     .energy = energy,

@@ -51,14 +51,35 @@ double hk_dc_armature_energy(const hk_dc_armature *a, const hk_real *x);
 /** SI base of state i of (i*, w*, theta). */
 double hk_dc_armature_xscale(const hk_dc_armature *a, int i);
 
+/* The variables, once (hk_model.h): states, inputs, outputs, parameters (SI), discrete states.
+ * Nominal parameters: the servo4 reference plant of ANCHORS.md. */
+#define HK_DC_MOTOR_X(X)                          \
+  X(i_a, "A", -100, 100, 0, 1, HK_X_OTHER)     /* per-unit of I_b (xscale) */ \
+  X(w_m, "rad/s", -100, 100, 0, 1, HK_X_OTHER) /* per-unit of w_b (xscale) */ \
+  X(theta_m, "rad", -1, 1, 0, HK_TURN, HK_X_OTHER)
+#define HK_DC_MOTOR_U(X)          \
+  X(u_a, "V", -1e4, 1e4, 0, 1) \
+  X(T_L, "N m", -1e4, 1e4, 0, 1)
+#define HK_DC_MOTOR_Y(X)                 \
+  X(i_a, "A", -1e4, 1e4, 0, 1)        \
+  X(w_m, "rad/s", -1e4, 1e4, 0, 1)    \
+  X(theta_m, "rad", -0.5, 0.5, 0, HK_TURN) \
+  X(T, "N m", -1e4, 1e4, 0, 1)
+#define HK_DC_MOTOR_P(X)                \
+  X(R_a, "ohm", 1e-6, 1e6, 1.0)        \
+  X(L_a, "H", 1e-9, 1e3, 1e-3)         \
+  X(K, "N m/A", 1e-9, 1e3, 0.05)       \
+  X(J_m, "kg m^2", 1e-12, 1e6, 1e-4)   \
+  X(B_m, "N m s/rad", 0, 1e6, 0)       \
+  X(U_n, "V", 1e-3, 1e6, 12.0)
+#define HK_DC_MOTOR_D(X) X(theta_m_rev)
+HK_MODEL_DECLARE(dc_motor, HK_DC_MOTOR);
+
 /** Coefficients derived at init. */
 typedef struct hk_dc_motor {
   hk_dc_armature a;
   hk_real b_j; /**< B_m/J_m */
 } hk_dc_motor;
-
-/** The class descriptor. */
-extern const hk_model_class hk_dc_motor_class;
 
 /** Outputs (i_a, w_m, theta_m, T), uniform signature (hilkit compose). */
 static inline void hk_dc_motor_y(const hk_dc_motor *p, const hk_real *x, const int32_t *d, const hk_real *u,
