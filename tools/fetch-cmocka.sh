@@ -19,6 +19,7 @@ tree=$dir/cmocka-1.1.5
 [ -f "$tree/.hk-sha256" ] && [ "$(cat "$tree/.hk-sha256")" = "$sha" ] && exit 0
 command -v apt-get >/dev/null ||
   { hk_fail "needs apt-get (Debian or Ubuntu) to fetch CMocka's source" "put CMocka 1.1.5's source tree in $tree by hand"; exit 1; }
+command -v xz >/dev/null || hk_apt_install xz-utils || exit 1 # the tarball is .tar.xz
 mkdir -p "$dir"
 state=$dir/apt-src
 hk_apt_private "$state" deb-src || true
@@ -31,7 +32,7 @@ if [ -n "$deb" ] && [ -r "$kr" ] && ! grep -q " $deb bookworm " "$state/sources.
 fi
 [ -s "$state/sources.list" ] ||
   { hk_fail "no Debian or Ubuntu archive among this machine's apt sources" "add the distribution's archive to /etc/apt/sources.list.d, or put CMocka 1.1.5's source in $tree"; exit 1; }
-if ! apt-get "${HK_APT_OPTS[@]}" update >"$state/update.log" 2>&1; then
+if ! apt-get "${HK_APT_OPTS[@]}" update >"$state/update.log" 2>&1 || hk_apt_fetch_failed "$state/update.log"; then
   grep -E '^(E|W|Err):' "$state/update.log" | head -n 8 >&2
   hk_fail "apt-get update of the source lists in $state failed (no network, a mirror down, or a signature apt could not check)" \
     "make 'apt-get update' work for the mirrors in $state/sources.list, then rerun"

@@ -92,30 +92,39 @@ hk_apt_install() {
   echo "$hk_apt_step: installing ${missing[*]}" >&2
   out=$(mktemp)
   if [ -n "$(hk_apt_nocandidate "${missing[@]}")" ] || ! hk_apt_get install "${missing[@]}" >"$out" 2>&1; then
-    if ! hk_apt_get update >"$out" 2>&1; then
+    local ufail=0
+    { hk_apt_get update >"$out" 2>&1 && ! hk_apt_fetch_failed "$out"; } || ufail=1
+    nc=$(hk_apt_nocandidate "${missing[@]}" | paste -sd' ' -)
+    if [ -n "$nc" ] && [ $ufail = 1 ]; then
       grep -E '^(E|W|Err):' "$out" | head -n 8 >&2
       rm -f "$out"
-      hk_fail "apt-get update failed (no network, or a mirror down?), so ${missing[*]} could not be installed" \
+      hk_fail "apt-get update could not fetch the package lists (no network, or a mirror down?), so $nc cannot be installed" \
         "make 'sudo apt-get update' succeed (network, proxy, the mirrors in /etc/apt/sources.list*), then rerun"
       return 1
     fi
-    nc=$(hk_apt_nocandidate "${missing[@]}" | paste -sd' ' -)
     if [ -n "$nc" ]; then
       rm -f "$out"
       hk_fail "no package $nc in this machine's apt sources" \
         "enable the distribution's main component (Debian 12 bookworm main has every package hilkit uses), run 'sudo apt-get update', then rerun"
       return 1
     fi
+    if [ $ufail = 1 ]; then
+      grep -E '^(E|W|Err):' "$out" | head -n 4 >&2
+      echo "$hk_apt_step: some package lists could not be fetched (above); installing from the ones apt has" >&2
+    fi
     if ! hk_apt_get install "${missing[@]}" >"$out" 2>&1; then
       grep -E '^(E|W|Err):' "$out" | head -n 8 >&2
       rm -f "$out"
       hk_fail "apt-get install ${missing[*]} failed" \
-        "see apt's message above; if dpkg was interrupted run 'sudo dpkg --configure -a', then rerun"
+        "see apt's message above: a download that failed needs the network or the mirror back; an interrupted dpkg needs 'sudo dpkg --configure -a'; then rerun"
       return 1
     fi
   fi
   rm -f "$out"
 }
+
+# apt-get update exits 0 when an index could not be fetched (it only warns): its log tells
+hk_apt_fetch_failed() { grep -qE '^(Err:|[WE]: (Failed to fetch|Some index files failed))' "$1"; }
 
 hk_apt_get() {
   "${hk_sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get -q -y -o Dpkg::Use-Pty=0 \

@@ -41,7 +41,7 @@ fi
 apt_opts=("${HK_APT_OPTS[@]}" -o APT::Architecture=arm64 -o APT::Architectures=arm64)
 awk '{ for (i = 2; i < NF; i++) if ($i ~ /:\/\//) { print $i " " $(i + 1); break } }' "$tmp/sources.list" >"$tmp/suites"
 echo "sysroot-arm64.sh: arm64 package lists from $(paste -sd, "$tmp/suites")" >&2
-apt-get "${apt_opts[@]}" update >"$tmp/update.log" 2>&1 ||
+{ apt-get "${apt_opts[@]}" update >"$tmp/update.log" 2>&1 && ! hk_apt_fetch_failed "$tmp/update.log"; } ||
   { cat "$tmp/update.log" >&2; die "apt-get update of the arm64 lists failed"; }
 if ! apt-cache "${apt_opts[@]}" show liblcm1 >/dev/null 2>&1; then
   grep -E '^(W|E|Err):' "$tmp/update.log" >&2 || true
