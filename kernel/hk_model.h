@@ -121,7 +121,8 @@ typedef struct hk_model_class {
  *       and hk_dc_motor_pv (the struct as the const double * of hk_sys_add, type-checked);
  *   HK_MODEL_TABLES(dc_motor, HK_DC_MOTOR)   (.c) the hk_var tables, the discrete names and
  *       hk_dc_motor_nominal;
- *   HK_MODEL_BASE(dc_motor, dc_motor)        (class initialiser) name, cname, size, counts, tables;
+ *   HK_MODEL_BASE(dc_motor, dc_motor)        (class initialiser) name, cname, size, counts, tables
+ *       (HK_MODEL_COUNTS(dc_motor): the counts and tables alone);
  *   HK_MODEL_SHIMS(dc_motor) / HK_MODEL_FUNCS(dc_motor)  the outputs/derivs wrappers of the
  *       inline hk_dc_motor_y / hk_dc_motor_dx, and their initialiser fields;
  *   HK_PARAMS(dc_motor, p)  init's view of p as the struct (pp->R_a, never p[3]);
@@ -190,12 +191,16 @@ typedef struct hk_model_class {
   HK_MODEL_TABLES_SIGNALS(c, L); \
   const hk_##c##_params hk_##c##_nominal = {L##_P(HK_PNOM_)}
 
-/** Class initialiser fields of class c whose instance type and inline functions are hk_<stem>. */
-#define HK_MODEL_BASE(c, stem)                                                                   \
-  .name = #c, .cname = #stem, .size = sizeof(hk_##stem), .nx = (uint8_t)HK_NV(c, x),              \
-  .nu = (uint8_t)HK_NV(c, u), .ny = (uint8_t)HK_NV(c, y), .np = (uint8_t)HK_NV(c, p),               \
-  .nd = (uint8_t)HK_NV(c, d), .x = hk_##c##_xt_, .u = hk_##c##_ut_, .y = hk_##c##_yt_,            \
-  .p = hk_##c##_pt_, .d_names = hk_##c##_dn_
+/** Class initialiser fields from c's lists: the counts and the tables. */
+#define HK_MODEL_COUNTS(c)                                                                       \
+  .nx = (uint8_t)HK_NV(c, x), .nu = (uint8_t)HK_NV(c, u), .ny = (uint8_t)HK_NV(c, y),            \
+  .np = (uint8_t)HK_NV(c, p), .nd = (uint8_t)HK_NV(c, d), .x = hk_##c##_xt_, .u = hk_##c##_ut_,  \
+  .y = hk_##c##_yt_, .p = hk_##c##_pt_, .d_names = hk_##c##_dn_
+
+/** Class initialiser fields of class c whose instance type and inline functions are hk_<stem>:
+ *  name, cname, size, counts, tables. (A class named otherwise, or with no inline functions for
+ *  hilkit compose, writes .name, .cname and .size itself beside HK_MODEL_COUNTS.) */
+#define HK_MODEL_BASE(c, stem) .name = #c, .cname = #stem, .size = sizeof(hk_##stem), HK_MODEL_COUNTS(c)
 
 /** The class's outputs wrapper around the inline hk_<stem>_y. */
 #define HK_MODEL_Y_SHIM(stem)                                                                    \

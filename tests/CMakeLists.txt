@@ -5,7 +5,7 @@ else()
   pkg_check_modules(CMOCKA REQUIRED cmocka)
 endif()
 
-add_library(hk_testutil STATIC support/hk_test.c support/hk_mtest.c)
+add_library(hk_testutil STATIC support/hk_test.c support/hk_mtest.c support/hk_classcheck.c)
 target_include_directories(hk_testutil PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support ${CMOCKA_INCLUDE_DIRS})
 target_link_libraries(hk_testutil PUBLIC hk_kernel hk_models hk_options)
 

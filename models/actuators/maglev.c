@@ -7,34 +7,12 @@
 
 #define MU_0 (4e-7 * 3.14159265358979323846) /* the book's mu_0 */
 
-static const hk_var xs[] = {
-    {"z", "m", -0.5, 1e3, 0.5, 1, HK_X_POS},     /* per-unit, base z_b = z_d + z_0 (xscale) */
-    {"zdot", "m/s", -1e3, 1e3, 0, 1, HK_X_VEL},  /* per-unit, base v_b = sqrt(g z_b) */
-    {"i", "A", -1e3, 1e3, 1, 1, HK_X_OTHER},     /* per-unit, base i_d (3.194) */
-};
-static const hk_var us[] = {{"u", "V", -1e4, 1e4, 0, 1, HK_X_OTHER}};
-static const hk_var ys[] = {
-    {"z", "m", -1e3, 1e3, 0, 1, HK_X_OTHER},
-    {"i", "A", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"F", "N", -1e4, 1e4, 0, 1, HK_X_OTHER},
-};
-/* nominal: a 50 g ball, 12.5 mm pole radius (A = 4.909e-4 m^2), N = 1273 turns, R = 10 ohm,
- * z_0 = z_d = 5 mm: L(z_d) = 0.1 H, i_d = 0.313 A, unstable pole sqrt(2 g/0.01) = 44.3 1/s */
-static const hk_var ps[] = {
-    {"m", "kg", 1e-6, 1e3, 0.05, 1, HK_X_OTHER},
-    {"g", "m/s^2", 1e-3, 1e3, 9.81, 1, HK_X_OTHER},
-    {"R", "ohm", 1e-6, 1e6, 10, 1, HK_X_OTHER},
-    {"N", "-", 1, 1e7, 1273, 1, HK_X_OTHER},
-    {"A", "m^2", 1e-9, 10, 4.9087e-4, 1, HK_X_OTHER},
-    {"z_0", "m", 1e-7, 10, 5e-3, 1, HK_X_OTHER},
-    {"z_d", "m", 1e-7, 10, 5e-3, 1, HK_X_OTHER},
-    {"z_f", "m", 1e-7, 100, 0.02, 1, HK_X_OTHER},
-};
-static const char *const ds[] = {"stop"};
+HK_MODEL_TABLES(maglev, HK_MAGLEV);
 
 static hk_status init(void *inst, const double *p, hk_msg *msg) {
   hk_maglev *m = inst;
-  double mass = p[0], g = p[1], r = p[2], n = p[3], a = p[4], z0 = p[5], zd = p[6], zf = p[7];
+  const hk_maglev_params *pp = HK_PARAMS(maglev, p);
+  double mass = pp->m, g = pp->g, r = pp->R, n = pp->N, a = pp->A, z0 = pp->z_0, zd = pp->z_d, zf = pp->z_f;
   if (!(zf > zd)) {
     hk_msgf(msg, "z_f = %g m must exceed z_d = %g m (the floor lies below the operating point)", zf, zd);
     return HK_EINVAL;
@@ -68,13 +46,7 @@ static void start(const void *inst, hk_real *x, int32_t *d) {
   d[0] = 0;
 }
 
-static void outputs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *y) {
-  hk_maglev_y(inst, x, d, u, y);
-}
-
-static void derivs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *dx) {
-  hk_maglev_dx(inst, x, d, u, dx);
-}
+HK_MODEL_SHIMS(maglev)
 
 static void partials(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *fx,
                      hk_real *fu, hk_real *yx, hk_real *yu) {
@@ -130,18 +102,12 @@ static double xscale(const void *inst, int i) {
 }
 
 const hk_model_class hk_maglev_class = {
-    .name = "maglev",
+    HK_MODEL_BASE(maglev, maglev),
+    HK_MODEL_FUNCS(maglev),
     .section = "§3.7.9 (E14)",
     .header = "actuators/maglev.h",
-    .cname = "maglev",
-    .nx = 3, .nu = 1, .ny = 3, .np = 8, .nd = 1,
-    .x = xs, .u = us, .y = ys, .p = ps,
-    .d_names = ds,
-    .size = sizeof(hk_maglev),
     .init = init,
     .start = start,
-    .outputs = outputs,
-    .derivs = derivs,
     .partials = partials,
     .update = update,
     .energy = energy,

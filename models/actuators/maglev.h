@@ -40,8 +40,29 @@ typedef struct hk_maglev {
   double zb, vb, id, zd, z0, mu_an2, m, g; /* SI */
 } hk_maglev;
 
-/** The class descriptor. */
-extern const hk_model_class hk_maglev_class;
+/* The variables, once (hk_model.h). Nominal parameters: a 50 g ball, 12.5 mm pole radius (A = 4.909e-4 m^2),
+ * N = 1273 turns, R = 10 ohm, z_0 = z_d = 5 mm: L(z_d) = 0.1 H, i_d = 0.313 A, unstable pole sqrt(2 g/0.01) = 44.3 1/s.
+ * d[0]: the stop the ball rests on (-1 magnet, 0 free, +1 floor). */
+#define HK_MAGLEV_X(X)                                                                     \
+  X(z, "m", -0.5, 1e3, 0.5, 1, HK_X_POS)     /* per-unit, base z_b = z_d + z_0 (xscale) */ \
+  X(zdot, "m/s", -1e3, 1e3, 0, 1, HK_X_VEL)  /* per-unit, base v_b = sqrt(g z_b) */        \
+  X(i, "A", -1e3, 1e3, 1, 1, HK_X_OTHER)     /* per-unit, base i_d (3.194) */
+#define HK_MAGLEV_U(X) X(u, "V", -1e4, 1e4, 0, 1)
+#define HK_MAGLEV_Y(X)       \
+  X(z, "m", -1e3, 1e3, 0, 1) \
+  X(i, "A", -1e4, 1e4, 0, 1) \
+  X(F, "N", -1e4, 1e4, 0, 1)
+#define HK_MAGLEV_P(X)             \
+  X(m, "kg", 1e-6, 1e3, 0.05)      \
+  X(g, "m/s^2", 1e-3, 1e3, 9.81)   \
+  X(R, "ohm", 1e-6, 1e6, 10)       \
+  X(N, "-", 1, 1e7, 1273)          \
+  X(A, "m^2", 1e-9, 10, 4.9087e-4) \
+  X(z_0, "m", 1e-7, 10, 5e-3)      \
+  X(z_d, "m", 1e-7, 10, 5e-3)      \
+  X(z_f, "m", 1e-7, 100, 0.02)
+#define HK_MAGLEV_D(X) X(stop)
+HK_MODEL_DECLARE(maglev, HK_MAGLEV);
 
 /** q = ip/s: the per-unit current over the per-unit gap length. */
 static inline hk_real hk_maglev_q(const hk_maglev *p, const hk_real *x) {

@@ -5,35 +5,12 @@
 
 #include "model_util.h"
 
-static const hk_var xs[] = {
-    {"x", "m", -1e3, 1e3, 0, 1, HK_X_POS},      /* per-unit, base x_b = K_e U_r/(R k) (xscale) */
-    {"xdot", "m/s", -1e3, 1e3, 0, 1, HK_X_VEL}, /* per-unit, base v_b = sqrt(k/m) x_b */
-    {"i", "A", -1e3, 1e3, 0, 1, HK_X_OTHER},    /* per-unit, base i_b = U_r/R */
-};
-static const hk_var us[] = {
-    {"u", "V", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"F_e", "N", -1e4, 1e4, 0, 1, HK_X_OTHER},
-};
-static const hk_var ys[] = {
-    {"x", "m", -1e3, 1e3, 0, 1, HK_X_OTHER},
-    {"i", "A", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"F", "N", -1e4, 1e4, 0, 1, HK_X_OTHER},
-};
-/* nominal: a woofer, 20 g cone, f_s = 50 Hz (k = 2000 N/m), Bl = 7 N/A, 6 ohm, 1 mH, rated
- * 10 V: x_b = 5.83 mm, i_b = 1.67 A, R/L = 6000 1/s */
-static const hk_var ps[] = {
-    {"m", "kg", 1e-6, 1e3, 0.02, 1, HK_X_OTHER},
-    {"b", "N s/m", 0, 1e6, 1.0, 1, HK_X_OTHER},
-    {"k", "N/m", 1e-3, 1e9, 2000, 1, HK_X_OTHER},
-    {"R", "ohm", 1e-6, 1e6, 6, 1, HK_X_OTHER},
-    {"L", "H", 1e-9, 1e3, 1e-3, 1, HK_X_OTHER},
-    {"K_e", "N/A", 1e-6, 1e6, 7, 1, HK_X_OTHER},
-    {"U_r", "V", 1e-6, 1e6, 10, 1, HK_X_OTHER},
-};
+HK_MODEL_TABLES(voice_coil, HK_VOICE_COIL);
 
 static hk_status init(void *inst, const double *p, hk_msg *msg) {
   hk_voice_coil *c = inst;
-  double m = p[0], b = p[1], k = p[2], r = p[3], l = p[4], ke = p[5], ur = p[6];
+  const hk_voice_coil_params *pp = HK_PARAMS(voice_coil, p);
+  double m = pp->m, b = pp->b, k = pp->k, r = pp->R, l = pp->L, ke = pp->K_e, ur = pp->U_r;
   double wn = hk_dsqrt(k / m);
   c->m = m, c->k = k, c->l = l;
   c->ib = ur / r;
@@ -51,13 +28,7 @@ static hk_status init(void *inst, const double *p, hk_msg *msg) {
   return st;
 }
 
-static void outputs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *y) {
-  hk_voice_coil_y(inst, x, d, u, y);
-}
-
-static void derivs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *dx) {
-  hk_voice_coil_dx(inst, x, d, u, dx);
-}
+HK_MODEL_SHIMS(voice_coil)
 
 static void partials(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *fx,
                      hk_real *fu, hk_real *yx, hk_real *yu) {
@@ -85,16 +56,11 @@ static double xscale(const void *inst, int i) {
 }
 
 const hk_model_class hk_voice_coil_class = {
-    .name = "voice_coil",
+    HK_MODEL_BASE(voice_coil, voice_coil),
+    HK_MODEL_FUNCS(voice_coil),
     .section = "§3.7.10 (E15)",
     .header = "actuators/voice_coil.h",
-    .cname = "voice_coil",
-    .nx = 3, .nu = 2, .ny = 3, .np = 7, .nd = 0,
-    .x = xs, .u = us, .y = ys, .p = ps,
-    .size = sizeof(hk_voice_coil),
     .init = init,
-    .outputs = outputs,
-    .derivs = derivs,
     .partials = partials,
     .energy = energy,
     .xscale = xscale,

@@ -36,8 +36,29 @@ typedef struct hk_voice_coil {
   double m, k, l, xb, vb, ib; /* SI */
 } hk_voice_coil;
 
-/** The class descriptor. */
-extern const hk_model_class hk_voice_coil_class;
+/* The variables, once (hk_model.h). Nominal parameters: a woofer, 20 g cone, f_s = 50 Hz (k = 2000 N/m), Bl = 7 N/A,
+ * 6 ohm, 1 mH, rated 10 V: x_b = 5.83 mm, i_b = 1.67 A, R/L = 6000 1/s. */
+#define HK_VOICE_COIL_X(X)                                                                    \
+  X(x, "m", -1e3, 1e3, 0, 1, HK_X_POS)      /* per-unit, base x_b = K_e U_r/(R k) (xscale) */ \
+  X(xdot, "m/s", -1e3, 1e3, 0, 1, HK_X_VEL) /* per-unit, base v_b = sqrt(k/m) x_b */          \
+  X(i, "A", -1e3, 1e3, 0, 1, HK_X_OTHER)    /* per-unit, base i_b = U_r/R */
+#define HK_VOICE_COIL_U(X)     \
+  X(u, "V", -1e4, 1e4, 0, 1)   \
+  X(F_e, "N", -1e4, 1e4, 0, 1)
+#define HK_VOICE_COIL_Y(X)   \
+  X(x, "m", -1e3, 1e3, 0, 1) \
+  X(i, "A", -1e4, 1e4, 0, 1) \
+  X(F, "N", -1e4, 1e4, 0, 1)
+#define HK_VOICE_COIL_P(X)     \
+  X(m, "kg", 1e-6, 1e3, 0.02)  \
+  X(b, "N s/m", 0, 1e6, 1.0)   \
+  X(k, "N/m", 1e-3, 1e9, 2000) \
+  X(R, "ohm", 1e-6, 1e6, 6)    \
+  X(L, "H", 1e-9, 1e3, 1e-3)   \
+  X(K_e, "N/A", 1e-6, 1e6, 7)  \
+  X(U_r, "V", 1e-6, 1e6, 10)
+#define HK_VOICE_COIL_D(X)
+HK_MODEL_DECLARE(voice_coil, HK_VOICE_COIL);
 
 /** Outputs, uniform signature (hilkit compose). */
 static inline void hk_voice_coil_y(const hk_voice_coil *p, const hk_real *x, const int32_t *d, const hk_real *u,

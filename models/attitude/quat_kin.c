@@ -3,42 +3,18 @@
 
 #include "model_util.h"
 
-static const hk_var xs[] = {
-    {"eta", "1", -2, 2, 1, 1, HK_X_OTHER},
-    {"eps1", "1", -2, 2, 0, 1, HK_X_OTHER},
-    {"eps2", "1", -2, 2, 0, 1, HK_X_OTHER},
-    {"eps3", "1", -2, 2, 0, 1, HK_X_OTHER},
-};
-static const hk_var us[] = {
-    {"w_x", "rad/s", -1e3, 1e3, 0, 1, HK_X_OTHER},
-    {"w_y", "rad/s", -1e3, 1e3, 0, 1, HK_X_OTHER},
-    {"w_z", "rad/s", -1e3, 1e3, 0, 1, HK_X_OTHER},
-};
-static const hk_var ys[] = {
-    {"eta", "1", -2, 2, 1, 1, HK_X_OTHER},
-    {"eps1", "1", -2, 2, 0, 1, HK_X_OTHER},
-    {"eps2", "1", -2, 2, 0, 1, HK_X_OTHER},
-    {"eps3", "1", -2, 2, 0, 1, HK_X_OTHER},
-    {"roll", "rad", -0.5, 0.5, 0, HK_TURN, HK_X_OTHER},
-    {"pitch", "rad", -0.25, 0.25, 0, HK_TURN, HK_X_OTHER},
-    {"yaw", "rad", -0.5, 0.5, 0, HK_TURN, HK_X_OTHER},
-};
-static const hk_var ps[] = {
-    {"norm", "-", 0, 2, 0, 1, HK_X_OTHER},
-    {"lambda", "1/s", 0, 1e4, 100, 1, HK_X_OTHER},
-};
-
-static const char *const dn[] = {"eta_lo", "eps1_lo", "eps2_lo", "eps3_lo"};
+HK_MODEL_TABLES(quat_kin, HK_QUAT_KIN);
 
 static hk_status init(void *inst, const double *p, hk_msg *msg) {
   hk_quat_kin_m *m = inst;
-  if (p[0] != 0 && p[0] != 1 && p[0] != 2) {
-    hk_msgf(msg, "norm = %g: must be 0 (Cayley), 1 (projection) or 2 (feedback)", p[0]);
+  const hk_quat_kin_params *pp = HK_PARAMS(quat_kin, p);
+  if (pp->norm != 0 && pp->norm != 1 && pp->norm != 2) {
+    hk_msgf(msg, "norm = %g: must be 0 (Cayley), 1 (projection) or 2 (feedback)", pp->norm);
     return HK_EINVAL;
   }
-  m->norm = (int)p[0];
+  m->norm = (int)pp->norm;
   hk_cayley_coef_init(&m->cay, 0);
-  return hk_coef_check(&m->lam_2, 0.5 * p[1], "lambda/2", msg);
+  return hk_coef_check(&m->lam_2, 0.5 * pp->lambda, "lambda/2", msg);
 }
 
 static hk_status set_step(void *inst, double h, hk_msg *msg) {
@@ -74,13 +50,7 @@ static hk_real split(hk_acc a, int32_t *lo) {
   return x;
 }
 
-static void outputs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *y) {
-  hk_quat_kin_m_y(inst, x, d, u, y);
-}
-
-static void derivs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *dx) {
-  hk_quat_kin_m_dx(inst, x, d, u, dx);
-}
+HK_MODEL_SHIMS(quat_kin_m)
 
 static void update(const void *inst, hk_real *x, int32_t *d, const hk_real *u) {
   const hk_quat_kin_m *m = inst;
@@ -162,16 +132,13 @@ static void partials(const void *inst, const hk_real *x, const int32_t *d, const
 }
 
 const hk_model_class hk_quat_kin_class = {
-    .name = "quat_kin",
+    /* no cname: the header says why */
+    .name = "quat_kin", .cname = NULL, .size = sizeof(hk_quat_kin_m),
+    HK_MODEL_COUNTS(quat_kin),
+    HK_MODEL_FUNCS(quat_kin_m),
     .section = "§6.9.5-6.9.6, §14.9 (catalogue ch6-13 §2.3-2.4, 2.7)",
     .header = "attitude/quat_kin.h",
-    .cname = NULL,
-    .nx = 4, .nu = 3, .ny = 7, .np = 2, .nd = 4,
-    .x = xs, .u = us, .y = ys, .p = ps, .d_names = dn,
-    .size = sizeof(hk_quat_kin_m),
     .init = init,
-    .outputs = outputs,
-    .derivs = derivs,
     .partials = partials,
     .update = update,
     .project = project,

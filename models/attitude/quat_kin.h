@@ -60,8 +60,29 @@ typedef struct hk_quat_kin_m {
 /** The norm strategies. */
 enum { HK_QUAT_KIN_CAYLEY = 0, HK_QUAT_KIN_PROJECT = 1, HK_QUAT_KIN_FEEDBACK = 2 };
 
-/** The class descriptor. */
-extern const hk_model_class hk_quat_kin_class;
+/* The variables, once (hk_model.h); the discrete states are the quaternion's low bits (fixed point). */
+#define HK_QUAT_KIN_X(X)                \
+  X(eta, "1", -2, 2, 1, 1, HK_X_OTHER)  \
+  X(eps1, "1", -2, 2, 0, 1, HK_X_OTHER) \
+  X(eps2, "1", -2, 2, 0, 1, HK_X_OTHER) \
+  X(eps3, "1", -2, 2, 0, 1, HK_X_OTHER)
+#define HK_QUAT_KIN_U(X)           \
+  X(w_x, "rad/s", -1e3, 1e3, 0, 1) \
+  X(w_y, "rad/s", -1e3, 1e3, 0, 1) \
+  X(w_z, "rad/s", -1e3, 1e3, 0, 1)
+#define HK_QUAT_KIN_Y(X)                   \
+  X(eta, "1", -2, 2, 1, 1)                 \
+  X(eps1, "1", -2, 2, 0, 1)                \
+  X(eps2, "1", -2, 2, 0, 1)                \
+  X(eps3, "1", -2, 2, 0, 1)                \
+  X(roll, "rad", -0.5, 0.5, 0, HK_TURN)    \
+  X(pitch, "rad", -0.25, 0.25, 0, HK_TURN) \
+  X(yaw, "rad", -0.5, 0.5, 0, HK_TURN)
+#define HK_QUAT_KIN_P(X) \
+  X(norm, "-", 0, 2, 0)  \
+  X(lambda, "1/s", 0, 1e4, 100)
+#define HK_QUAT_KIN_D(X) X(eta_lo) X(eps1_lo) X(eps2_lo) X(eps3_lo)
+HK_MODEL_DECLARE(quat_kin, HK_QUAT_KIN);
 
 /** Outputs, uniform signature: y = (q, roll, pitch, yaw [turns]). */
 static inline void hk_quat_kin_m_y(const hk_quat_kin_m *p, const hk_real *x, const int32_t *d, const hk_real *u,

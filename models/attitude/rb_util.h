@@ -56,32 +56,54 @@ typedef struct hk_rb_norm {
   hk_real half_lambda;
 } hk_rb_norm;
 
-/* ---- metadata entries the attitude models share (hk_var initialisers) ------------------------ */
+/* ---- list fragments the attitude models share (hk_model.h's X-macro columns) --------------- */
 
-/** The quaternion q0..q3 [1] (states and outputs; guard |q_i| <= 1.5). */
-#define HK_RB_VARS_Q                                                                                 \
-  {"q0", "1", -1.5, 1.5, 1, 1, HK_X_OTHER}, {"q1", "1", -1.5, 1.5, 0, 1, HK_X_OTHER},                \
-      {"q2", "1", -1.5, 1.5, 0, 1, HK_X_OTHER}, {"q3", "1", -1.5, 1.5, 0, 1, HK_X_OTHER}
-/** Body rates w1..w3 [rad/s] (nominal 0, guard +-1000). */
-#define HK_RB_VARS_W                                                                                 \
-  {"w1", "rad/s", -1000, 1000, 0, 1, HK_X_OTHER}, {"w2", "rad/s", -1000, 1000, 0, 1, HK_X_OTHER},    \
-      {"w3", "rad/s", -1000, 1000, 0, 1, HK_X_OTHER}
-/** Body torques tau1..3 [N m]. */
-#define HK_RB_VARS_TAU                                                                               \
-  {"tau1", "N m", -1e4, 1e4, 0, 1, HK_X_OTHER}, {"tau2", "N m", -1e4, 1e4, 0, 1, HK_X_OTHER},        \
-      {"tau3", "N m", -1e4, 1e4, 0, 1, HK_X_OTHER}
+/** The quaternion q0..q3 [1] as states (guard |q_i| <= 1.5). */
+#define HK_RB_Q_X(X)                      \
+  X(q0, "1", -1.5, 1.5, 1, 1, HK_X_OTHER) \
+  X(q1, "1", -1.5, 1.5, 0, 1, HK_X_OTHER) \
+  X(q2, "1", -1.5, 1.5, 0, 1, HK_X_OTHER) \
+  X(q3, "1", -1.5, 1.5, 0, 1, HK_X_OTHER)
+/** The quaternion q0..q3 [1] as outputs (the same ranges). */
+#define HK_RB_Q_Y(X)          \
+  X(q0, "1", -1.5, 1.5, 1, 1) \
+  X(q1, "1", -1.5, 1.5, 0, 1) \
+  X(q2, "1", -1.5, 1.5, 0, 1) \
+  X(q3, "1", -1.5, 1.5, 0, 1)
+/** Body rates w1..w3 [rad/s] as states (nominal 0, guard +-1000). */
+#define HK_RB_W_X(X)                            \
+  X(w1, "rad/s", -1000, 1000, 0, 1, HK_X_OTHER) \
+  X(w2, "rad/s", -1000, 1000, 0, 1, HK_X_OTHER) \
+  X(w3, "rad/s", -1000, 1000, 0, 1, HK_X_OTHER)
+/** Body rates w1..w3 [rad/s] as outputs (the same ranges). */
+#define HK_RB_W_Y(X)                \
+  X(w1, "rad/s", -1000, 1000, 0, 1) \
+  X(w2, "rad/s", -1000, 1000, 0, 1) \
+  X(w3, "rad/s", -1000, 1000, 0, 1)
+/** Body torques tau1..3 [N m] (inputs). */
+#define HK_RB_TAU_U(X)            \
+  X(tau1, "N m", -1e4, 1e4, 0, 1) \
+  X(tau2, "N m", -1e4, 1e4, 0, 1) \
+  X(tau3, "N m", -1e4, 1e4, 0, 1)
 /** Roll, pitch, yaw outputs [rad, held in turns]. */
-#define HK_RB_VARS_RPY                                                                               \
-  {"roll", "rad", -0.5, 0.5, 0, HK_TURN, HK_X_OTHER}, {"pitch", "rad", -0.25, 0.25, 0, HK_TURN, HK_X_OTHER}, \
-      {"yaw", "rad", -0.5, 0.5, 0, HK_TURN, HK_X_OTHER}
-/** Inertia parameters Jx, Jy, Jz (nominals x, y, z) and the products J12, J13, J23 [kg m^2]. */
-#define HK_RB_PARS_J(x, y, z)                                                                        \
-  {"Jx", "kg m^2", 1e-6, 1e6, x, 1, HK_X_OTHER}, {"Jy", "kg m^2", 1e-6, 1e6, y, 1, HK_X_OTHER},      \
-      {"Jz", "kg m^2", 1e-6, 1e6, z, 1, HK_X_OTHER}, {"J12", "kg m^2", -1e6, 1e6, 0, 1, HK_X_OTHER}, \
-      {"J13", "kg m^2", -1e6, 1e6, 0, 1, HK_X_OTHER}, {"J23", "kg m^2", -1e6, 1e6, 0, 1, HK_X_OTHER}
+#define HK_RB_RPY_Y(X)                     \
+  X(roll, "rad", -0.5, 0.5, 0, HK_TURN)    \
+  X(pitch, "rad", -0.25, 0.25, 0, HK_TURN) \
+  X(yaw, "rad", -0.5, 0.5, 0, HK_TURN)
+/** Inertia parameters Jx, Jy, Jz (nominals jx, jy, jz) and the products J12, J13, J23 [kg m^2]. */
+#define HK_RB_J_P(X, jx, jy, jz) \
+  X(Jx, "kg m^2", 1e-6, 1e6, jx) \
+  X(Jy, "kg m^2", 1e-6, 1e6, jy) \
+  X(Jz, "kg m^2", 1e-6, 1e6, jz) \
+  X(J12, "kg m^2", -1e6, 1e6, 0) \
+  X(J13, "kg m^2", -1e6, 1e6, 0) \
+  X(J23, "kg m^2", -1e6, 1e6, 0)
 /** The norm strategy and the feedback gain lambda [1/s]. */
-#define HK_RB_PARS_NORM                                                                              \
-  {"norm", "-", 1, 2, 1, 1, HK_X_OTHER}, {"lambda", "1/s", 0, 1e4, 100, 1, HK_X_OTHER}
+#define HK_RB_NORM_P(X) \
+  X(norm, "-", 1, 2, 1) \
+  X(lambda, "1/s", 0, 1e4, 100)
+/** hk_rb_inertia_init's inertia arguments from a parameter struct whose list has HK_RB_J_P. */
+#define HK_RB_J_ARGS(pp) (pp)->Jx, (pp)->Jy, (pp)->Jz, (pp)->J12, (pp)->J13, (pp)->J23
 
 /** Zero the four partial-derivative blocks before a model fills its nonzero entries. */
 static inline void hk_rb_zero_partials(hk_real *fx, hk_real *fu, hk_real *yx, hk_real *yu, int nx, int nu, int ny) {
@@ -111,11 +133,12 @@ static inline hk_status hk_rb_gain_init(hk_rb_gain *g, double v, const char *wha
 /** x * g. */
 static inline hk_real hk_rb_gain_mul(hk_rb_gain g, hk_real x) { return hk_mul(hk_mul(x, g.m), g.s); }
 
-/** The inertia from p = (Jx, Jy, Jz, J12, J13, J23) [kg m^2]; the torque gain is 1/(J_r div).
+/** The inertia from Jx, Jy, Jz, J12, J13, J23 [kg m^2] (HK_RB_J_ARGS); the torque gain is 1/(J_r div).
  *  Refuses a matrix that is not positive definite or violates the triangle inequalities
  *  Jx + Jy >= Jz (and cyclic; they hold for every real body, in any axes). */
-static inline hk_status hk_rb_inertia_init(hk_rb_inertia *ri, const double *p, double div, hk_msg *msg) {
-  const double *j = p;
+static inline hk_status hk_rb_inertia_init(hk_rb_inertia *ri, double jx, double jy, double jz, double j12,
+                                           double j13, double j23, double div, hk_msg *msg) {
+  const double j[6] = {jx, jy, jz, j12, j13, j23};
   double m[9] = {j[0], j[3], j[4], j[3], j[1], j[5], j[4], j[5], j[2]};
   static const char *const nm[3] = {"Jx", "Jy", "Jz"};
   for (int i = 0; i < 3; i++) {

@@ -3,25 +3,17 @@
 
 #include "model_util.h"
 
-static const hk_var xs[] = {HK_RB_VARS_Q, HK_RB_VARS_W};
-static const hk_var us[] = {HK_RB_VARS_TAU};
-static const hk_var ys[] = {HK_RB_VARS_Q, HK_RB_VARS_W, HK_RB_VARS_RPY};
-static const hk_var ps[] = {HK_RB_PARS_J(1, 2, 3), HK_RB_PARS_NORM};
+HK_MODEL_TABLES(rigid_body, HK_RIGID_BODY);
 
 static hk_status init(void *inst, const double *p, hk_msg *msg) {
   hk_rigid_body *m = inst;
-  hk_status st = hk_rb_inertia_init(&m->in, p, 1.0, msg);
-  if (st == HK_OK) st = hk_rb_norm_init(&m->norm, p[6], p[7], msg);
+  const hk_rigid_body_params *pp = HK_PARAMS(rigid_body, p);
+  hk_status st = hk_rb_inertia_init(&m->in, HK_RB_J_ARGS(pp), 1.0, msg);
+  if (st == HK_OK) st = hk_rb_norm_init(&m->norm, pp->norm, pp->lambda, msg);
   return st;
 }
 
-static void outputs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *y) {
-  hk_rigid_body_y(inst, x, d, u, y);
-}
-
-static void derivs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *dx) {
-  hk_rigid_body_dx(inst, x, d, u, dx);
-}
+HK_MODEL_SHIMS(rigid_body)
 
 static void partials(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *fx,
                      hk_real *fu, hk_real *yx, hk_real *yu) {
@@ -54,16 +46,11 @@ static double energy(const void *inst, const hk_real *x, const int32_t *d) {
 }
 
 const hk_model_class hk_rigid_body_class = {
-    .name = "rigid_body",
+    HK_MODEL_BASE(rigid_body, rigid_body),
+    HK_MODEL_FUNCS(rigid_body),
     .section = "§7.3.9, §8.5.2 (ch6-13 §3.2)",
     .header = "attitude/rigid_body.h",
-    .cname = "rigid_body",
-    .nx = 7, .nu = 3, .ny = 10, .np = 8, .nd = 0,
-    .x = xs, .u = us, .y = ys, .p = ps,
-    .size = sizeof(hk_rigid_body),
     .init = init,
-    .outputs = outputs,
-    .derivs = derivs,
     .partials = partials,
     .project = project,
     .energy = energy,

@@ -37,8 +37,14 @@ typedef struct hk_rigid_body {
   hk_rb_norm norm;
 } hk_rigid_body;
 
-/** The class descriptor. */
-extern const hk_model_class hk_rigid_body_class;
+/* The variables, once (hk_model.h): the quaternion and body rates, the body torques, the
+ * attitude as roll, pitch, yaw; the inertia and the norm strategy. */
+#define HK_RIGID_BODY_X(X) HK_RB_Q_X(X) HK_RB_W_X(X)
+#define HK_RIGID_BODY_U(X) HK_RB_TAU_U(X)
+#define HK_RIGID_BODY_Y(X) HK_RB_Q_Y(X) HK_RB_W_Y(X) HK_RB_RPY_Y(X)
+#define HK_RIGID_BODY_P(X) HK_RB_J_P(X, 1, 2, 3) HK_RB_NORM_P(X)
+#define HK_RIGID_BODY_D(X)
+HK_MODEL_DECLARE(rigid_body, HK_RIGID_BODY);
 
 /** Outputs, uniform signature (hilkit compose). */
 static inline void hk_rigid_body_y(const hk_rigid_body *p, const hk_real *x, const int32_t *d, const hk_real *u,

@@ -3,55 +3,22 @@
 
 #include "model_util.h"
 
-#define P_VARS                                                                                       \
-  {"p1", "m", -3e4, 3e4, 0, 1, HK_X_OTHER}, {"p2", "m", -3e4, 3e4, 0, 1, HK_X_OTHER},                \
-      {"p3", "m", -3e4, 3e4, 0, 1, HK_X_OTHER}
-#define V_VARS                                                                                       \
-  {"v1", "m/s", -1e4, 1e4, 0, 1, HK_X_OTHER}, {"v2", "m/s", -1e4, 1e4, 0, 1, HK_X_OTHER},            \
-      {"v3", "m/s", -1e4, 1e4, 0, 1, HK_X_OTHER}
-
-static const hk_var xs[] = {P_VARS, V_VARS, HK_RB_VARS_Q, HK_RB_VARS_W};
-static const hk_var us[] = {
-    {"F1", "N", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"F2", "N", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"F3", "N", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    HK_RB_VARS_TAU,
-};
-static const hk_var ys[] = {
-    HK_RB_VARS_W,
-    {"f1", "m/s^2", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"f2", "m/s^2", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"f3", "m/s^2", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    HK_RB_VARS_Q,
-    P_VARS,
-    V_VARS,
-};
-static const hk_var ps[] = {
-    {"m", "kg", 1e-6, 1e6, 1, 1, HK_X_OTHER},
-    HK_RB_PARS_J(1, 2, 3),
-    {"g", "m/s^2", 0, 100, 9.81, 1, HK_X_OTHER},
-    HK_RB_PARS_NORM,
-};
+HK_MODEL_TABLES(rigid_body6, HK_RIGID_BODY6);
 /* f1..f3 feed through from F1..F3 */
 static const uint32_t feed[] = {0, 0, 0, 1u << 0, 1u << 1, 1u << 2, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
 
 static hk_status init(void *inst, const double *p, hk_msg *msg) {
   hk_rigid_body6 *m = inst;
-  hk_status st = hk_rb_inertia_init(&m->in, p + 1, 1.0, msg);
-  if (st == HK_OK) st = hk_rb_norm_init(&m->norm, p[8], p[9], msg);
-  if (st == HK_OK) st = hk_rb_gain_init(&m->kf, 1.0 / p[0], "1/m", msg);
-  if (st == HK_OK) st = hk_coef_check(&m->g, p[7], "g", msg);
-  m->m = p[0], m->gd = p[7];
+  const hk_rigid_body6_params *pp = HK_PARAMS(rigid_body6, p);
+  hk_status st = hk_rb_inertia_init(&m->in, HK_RB_J_ARGS(pp), 1.0, msg);
+  if (st == HK_OK) st = hk_rb_norm_init(&m->norm, pp->norm, pp->lambda, msg);
+  if (st == HK_OK) st = hk_rb_gain_init(&m->kf, 1.0 / pp->m, "1/m", msg);
+  if (st == HK_OK) st = hk_coef_check(&m->g, pp->g, "g", msg);
+  m->m = pp->m, m->gd = pp->g;
   return st;
 }
 
-static void outputs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *y) {
-  hk_rigid_body6_y(inst, x, d, u, y);
-}
-
-static void derivs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *dx) {
-  hk_rigid_body6_dx(inst, x, d, u, dx);
-}
+HK_MODEL_SHIMS(rigid_body6)
 
 static void partials(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *fx,
                      hk_real *fu, hk_real *yx, hk_real *yu) {
@@ -103,17 +70,12 @@ static double energy(const void *inst, const hk_real *x, const int32_t *d) {
 }
 
 const hk_model_class hk_rigid_body6_class = {
-    .name = "rigid_body6",
+    HK_MODEL_BASE(rigid_body6, rigid_body6),
+    HK_MODEL_FUNCS(rigid_body6),
     .section = "§7.3 (ch6-13 §3.1)",
     .header = "attitude/rigid_body6.h",
-    .cname = "rigid_body6",
-    .nx = 13, .nu = 6, .ny = 16, .np = 10, .nd = 0,
-    .x = xs, .u = us, .y = ys, .p = ps,
     .feedthrough = feed,
-    .size = sizeof(hk_rigid_body6),
     .init = init,
-    .outputs = outputs,
-    .derivs = derivs,
     .partials = partials,
     .project = project,
     .energy = energy,

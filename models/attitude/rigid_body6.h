@@ -36,8 +36,41 @@ typedef struct hk_rigid_body6 {
   double m, gd;    /**< m [kg], g (energy) */
 } hk_rigid_body6;
 
-/** The class descriptor. */
-extern const hk_model_class hk_rigid_body6_class;
+/* The variables, once (hk_model.h): position, velocity (reference), quaternion, body rates; the
+ * body force and torque; the IMU-like outputs first; mass, inertia, g, norm strategy. */
+#define HK_RIGID_BODY6_X(X)                 \
+  X(p1, "m", -3e4, 3e4, 0, 1, HK_X_OTHER)   \
+  X(p2, "m", -3e4, 3e4, 0, 1, HK_X_OTHER)   \
+  X(p3, "m", -3e4, 3e4, 0, 1, HK_X_OTHER)   \
+  X(v1, "m/s", -1e4, 1e4, 0, 1, HK_X_OTHER) \
+  X(v2, "m/s", -1e4, 1e4, 0, 1, HK_X_OTHER) \
+  X(v3, "m/s", -1e4, 1e4, 0, 1, HK_X_OTHER) \
+  HK_RB_Q_X(X)                              \
+  HK_RB_W_X(X)
+#define HK_RIGID_BODY6_U(X)   \
+  X(F1, "N", -1e4, 1e4, 0, 1) \
+  X(F2, "N", -1e4, 1e4, 0, 1) \
+  X(F3, "N", -1e4, 1e4, 0, 1) \
+  HK_RB_TAU_U(X)
+#define HK_RIGID_BODY6_Y(X)       \
+  HK_RB_W_Y(X)                    \
+  X(f1, "m/s^2", -1e4, 1e4, 0, 1) \
+  X(f2, "m/s^2", -1e4, 1e4, 0, 1) \
+  X(f3, "m/s^2", -1e4, 1e4, 0, 1) \
+  HK_RB_Q_Y(X)                    \
+  X(p1, "m", -3e4, 3e4, 0, 1)     \
+  X(p2, "m", -3e4, 3e4, 0, 1)     \
+  X(p3, "m", -3e4, 3e4, 0, 1)     \
+  X(v1, "m/s", -1e4, 1e4, 0, 1)   \
+  X(v2, "m/s", -1e4, 1e4, 0, 1)   \
+  X(v3, "m/s", -1e4, 1e4, 0, 1)
+#define HK_RIGID_BODY6_P(X)   \
+  X(m, "kg", 1e-6, 1e6, 1)    \
+  HK_RB_J_P(X, 1, 2, 3)       \
+  X(g, "m/s^2", 0, 100, 9.81) \
+  HK_RB_NORM_P(X)
+#define HK_RIGID_BODY6_D(X)
+HK_MODEL_DECLARE(rigid_body6, HK_RIGID_BODY6);
 
 /** Outputs, uniform signature (hilkit compose). */
 static inline void hk_rigid_body6_y(const hk_rigid_body6 *p, const hk_real *x, const int32_t *d, const hk_real *u,

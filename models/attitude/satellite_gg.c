@@ -3,46 +3,20 @@
 
 #include "model_util.h"
 
-#if HK_SCALAR == HK_SCALAR_FIXED
-#define W0_MIN 0.2 /* the derivatives scale with w0 (header) */
-#define W0_NOM 1.0
-#else
-#define W0_MIN 1e-6
-#define W0_NOM 0.0011 /* LEO at R_c = 7578 km (L12962) */
-#endif
-
-/* the rate states are per-unit of w0: W2 = -1 at the equilibrium */
-static const hk_var xs[] = {
-    HK_RB_VARS_Q,
-    {"W1", "rad/s", -1000, 1000, 0, 1, HK_X_OTHER},
-    {"W2", "rad/s", -1000, 1000, -1, 1, HK_X_OTHER},
-    {"W3", "rad/s", -1000, 1000, 0, 1, HK_X_OTHER},
-};
-static const hk_var us[] = {HK_RB_VARS_TAU};
-static const hk_var ys[] = {HK_RB_VARS_Q, HK_RB_VARS_W, HK_RB_VARS_RPY};
-static const hk_var ps[] = {
-    HK_RB_PARS_J(10, 12, 8),
-    {"w0", "rad/s", W0_MIN, 10, W0_NOM, 1, HK_X_OTHER},
-    HK_RB_PARS_NORM,
-};
+HK_MODEL_TABLES(satellite_gg, HK_SATELLITE_GG);
 
 static hk_status init(void *inst, const double *p, hk_msg *msg) {
   hk_satellite_gg *m = inst;
-  hk_status st = hk_rb_inertia_init(&m->in, p, p[6], msg);
-  if (st == HK_OK) st = hk_rb_norm_init(&m->norm, p[7], p[8], msg);
-  if (st == HK_OK) st = hk_rb_gain_init(&m->w0, p[6], "w0", msg);
-  if (st == HK_OK) st = hk_rb_gain_init(&m->w0_3, 3 * p[6], "3 w0", msg);
-  m->w0d = p[6];
+  const hk_satellite_gg_params *pp = HK_PARAMS(satellite_gg, p);
+  hk_status st = hk_rb_inertia_init(&m->in, HK_RB_J_ARGS(pp), pp->w0, msg);
+  if (st == HK_OK) st = hk_rb_norm_init(&m->norm, pp->norm, pp->lambda, msg);
+  if (st == HK_OK) st = hk_rb_gain_init(&m->w0, pp->w0, "w0", msg);
+  if (st == HK_OK) st = hk_rb_gain_init(&m->w0_3, 3 * pp->w0, "3 w0", msg);
+  m->w0d = pp->w0;
   return st;
 }
 
-static void outputs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *y) {
-  hk_satellite_gg_y(inst, x, d, u, y);
-}
-
-static void derivs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *dx) {
-  hk_satellite_gg_dx(inst, x, d, u, dx);
-}
+HK_MODEL_SHIMS(satellite_gg)
 
 static void partials(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *fx,
                      hk_real *fu, hk_real *yx, hk_real *yu) {
@@ -133,16 +107,11 @@ static double xscale(const void *inst, int i) {
 }
 
 const hk_model_class hk_satellite_gg_class = {
-    .name = "satellite_gg",
+    HK_MODEL_BASE(satellite_gg, satellite_gg),
+    HK_MODEL_FUNCS(satellite_gg),
     .section = "§8.9.4-8.9.5 (ch6-13 §3.3)",
     .header = "attitude/satellite_gg.h",
-    .cname = "satellite_gg",
-    .nx = 7, .nu = 3, .ny = 10, .np = 9, .nd = 0,
-    .x = xs, .u = us, .y = ys, .p = ps,
-    .size = sizeof(hk_satellite_gg),
     .init = init,
-    .outputs = outputs,
-    .derivs = derivs,
     .partials = partials,
     .project = project,
     .energy = energy,

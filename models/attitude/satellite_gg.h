@@ -50,8 +50,29 @@ typedef struct hk_satellite_gg {
   double w0d;       /**< w0 in double (xscale, energy) */
 } hk_satellite_gg;
 
-/** The class descriptor. */
-extern const hk_model_class hk_satellite_gg_class;
+/* w0's table minimum and nominal by build */
+#if HK_SCALAR == HK_SCALAR_FIXED
+#define HK_SATELLITE_GG_W0_MIN 0.2 /* the derivatives scale with w0 (above) */
+#define HK_SATELLITE_GG_W0_NOM 1.0
+#else
+#define HK_SATELLITE_GG_W0_MIN 1e-6
+#define HK_SATELLITE_GG_W0_NOM 0.0011 /* LEO at R_c = 7578 km (L12962) */
+#endif
+
+/* The variables, once (hk_model.h). The rate states are per-unit of w0: W2 = -1 at the equilibrium. */
+#define HK_SATELLITE_GG_X(X)                     \
+  HK_RB_Q_X(X)                                   \
+  X(W1, "rad/s", -1000, 1000, 0, 1, HK_X_OTHER)  \
+  X(W2, "rad/s", -1000, 1000, -1, 1, HK_X_OTHER) \
+  X(W3, "rad/s", -1000, 1000, 0, 1, HK_X_OTHER)
+#define HK_SATELLITE_GG_U(X) HK_RB_TAU_U(X)
+#define HK_SATELLITE_GG_Y(X) HK_RB_Q_Y(X) HK_RB_W_Y(X) HK_RB_RPY_Y(X)
+#define HK_SATELLITE_GG_P(X)                                         \
+  HK_RB_J_P(X, 10, 12, 8)                                            \
+  X(w0, "rad/s", HK_SATELLITE_GG_W0_MIN, 10, HK_SATELLITE_GG_W0_NOM) \
+  HK_RB_NORM_P(X)
+#define HK_SATELLITE_GG_D(X)
+HK_MODEL_DECLARE(satellite_gg, HK_SATELLITE_GG);
 
 /** w_cb [rad/s] in body axes from the state: w0 (W + c2). */
 static inline void hk_satellite_gg_wcb(const hk_satellite_gg *p, const hk_real *x, hk_real *wcb) {

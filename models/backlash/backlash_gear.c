@@ -3,57 +3,24 @@
 
 #include "model_util.h"
 
-static const hk_var xs[] = {
-    {"w_m", "rad/s", -1e4, 1e4, 0, 1, HK_X_VEL},
-    {"w_L", "rad/s", -1e4, 1e4, 0, 1, HK_X_VEL},
-    {"phi", "rad", -1e3, 1e3, 0, 1, HK_X_POS}, /* per-unit, base phi_b (xscale) */
-    {"theta_m", "rad", -1, 1, 0, HK_TURN, HK_X_POS},
-};
-static const hk_var us[] = {
-    {"T_m", "N m", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"T_e", "N m", -1e4, 1e4, 0, 1, HK_X_OTHER},
-};
-static const hk_var ys[] = {
-    {"w_m", "rad/s", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"w_L", "rad/s", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"T_g", "N m", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"phi", "rad", -1e3, 1e3, 0, 1, HK_X_OTHER},
-    {"theta_m", "rad", -0.5, 0.5, 0, HK_TURN, HK_X_OTHER},
-};
-/* nominal: a 1e-3 kg m^2 servo motor through a 10:1 reduction (n = 0.1) to a 0.5 kg m^2 load,
- * 0.005 rad (motor side) backlash, K = 1000 N m/rad: w_g = sqrt(1.2e6) = 1095 rad/s */
-static const hk_var ps[] = {
-    {"J_m", "kg m^2", 1e-9, 1e6, 1e-3, 1, HK_X_OTHER},
-    {"J_L", "kg m^2", 1e-9, 1e6, 0.5, 1, HK_X_OTHER},
-    {"n", "-", 1e-4, 1e4, 0.1, 1, HK_X_OTHER},
-    {"K", "N m/rad", 1e-3, 1e12, 1000, 1, HK_X_OTHER},
-    {"delta", "rad", 0, 1, 0.005, 1, HK_X_OTHER},
-    {"D", "N m s/rad", 0, 1e9, 0, 1, HK_X_OTHER},
-    {"T_r", "N m", 1e-9, 1e9, 5, 1, HK_X_OTHER},
-};
-static const char *const ds[] = {"rev_m"};
+HK_MODEL_TABLES(backlash_gear, HK_BACKLASH_GEAR);
 
 static hk_status init(void *inst, const double *p, hk_msg *msg) {
   hk_backlash_gear *m = inst;
-  m->jm = p[0], m->jl = p[1], m->k = p[3], m->delta = p[4];
-  hk_status st = hk_bl_spring_init(&m->sp, p[3], p[4], p[5], p[6], &m->phib, msg);
-  if (st == HK_OK) st = hk_coef_check(&m->inv_jm, 1 / p[0], "1/J_m", msg);
-  if (st == HK_OK) st = hk_coef_check(&m->inv_njl, 1 / (p[2] * p[1]), "1/(n J_L)", msg);
-  if (st == HK_OK) st = hk_coef_check(&m->inv_jl, 1 / p[1], "1/J_L", msg);
-  if (st == HK_OK) st = hk_coef_check(&m->inv_n, 1 / p[2], "1/n", msg);
+  const hk_backlash_gear_params *pp = HK_PARAMS(backlash_gear, p);
+  m->jm = pp->J_m, m->jl = pp->J_L, m->k = pp->K, m->delta = pp->delta;
+  hk_status st = hk_bl_spring_init(&m->sp, pp->K, pp->delta, pp->D, pp->T_r, &m->phib, msg);
+  if (st == HK_OK) st = hk_coef_check(&m->inv_jm, 1 / pp->J_m, "1/J_m", msg);
+  if (st == HK_OK) st = hk_coef_check(&m->inv_njl, 1 / (pp->n * pp->J_L), "1/(n J_L)", msg);
+  if (st == HK_OK) st = hk_coef_check(&m->inv_jl, 1 / pp->J_L, "1/J_L", msg);
+  if (st == HK_OK) st = hk_coef_check(&m->inv_n, 1 / pp->n, "1/n", msg);
   if (st == HK_OK) st = hk_coef_check(&m->inv_phib, 1 / m->phib, "1/phi_b (phi_b = delta + T_r/K)", msg);
   if (st == HK_OK) st = hk_coef_check(&m->w_turn, 1 / HK_TURN, "1/(2 pi)", msg);
   if (st == HK_OK) st = hk_pu_gain_init(&m->phi_out, m->phib, "phi_b", msg);
   return st;
 }
 
-static void outputs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *y) {
-  hk_backlash_gear_y(inst, x, d, u, y);
-}
-
-static void derivs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *dx) {
-  hk_backlash_gear_dx(inst, x, d, u, dx);
-}
+HK_MODEL_SHIMS(backlash_gear)
 
 static void partials(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *fx,
                      hk_real *fu, hk_real *yx, hk_real *yu) {
@@ -92,21 +59,15 @@ static double energy(const void *inst, const hk_real *x, const int32_t *d) {
 
 static double xscale(const void *inst, int i) {
   const hk_backlash_gear *m = inst;
-  return i == 2 ? m->phib : xs[i].scale;
+  return i == 2 ? m->phib : hk_backlash_gear_xt_[i].scale;
 }
 
 const hk_model_class hk_backlash_gear_class = {
-    .name = "backlash_gear",
+    HK_MODEL_BASE(backlash_gear, backlash_gear),
+    HK_MODEL_FUNCS(backlash_gear),
     .section = "§3.6.2 (E10)",
     .header = "backlash/backlash_gear.h",
-    .cname = "backlash_gear",
-    .nx = 4, .nu = 2, .ny = 5, .np = 7, .nd = 1,
-    .x = xs, .u = us, .y = ys, .p = ps,
-    .d_names = ds,
-    .size = sizeof(hk_backlash_gear),
     .init = init,
-    .outputs = outputs,
-    .derivs = derivs,
     .partials = partials,
     .update = update,
     .energy = energy,

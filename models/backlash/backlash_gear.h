@@ -35,8 +35,33 @@ typedef struct hk_backlash_gear {
   double jm, jl, k, delta, phib; /* SI, for the energy and xscale */
 } hk_backlash_gear;
 
-/** The class descriptor. */
-extern const hk_model_class hk_backlash_gear_class;
+/* The variables, once (hk_model.h). Nominal parameters: a 1e-3 kg m^2 servo motor through a 10:1
+ * reduction (n = 0.1) to a 0.5 kg m^2 load, 0.005 rad (motor side) backlash, K = 1000 N m/rad:
+ * w_g = sqrt(1.2e6) = 1095 rad/s. */
+#define HK_BACKLASH_GEAR_X(X)                                                  \
+  X(w_m, "rad/s", -1e4, 1e4, 0, 1, HK_X_VEL)                                   \
+  X(w_L, "rad/s", -1e4, 1e4, 0, 1, HK_X_VEL)                                   \
+  X(phi, "rad", -1e3, 1e3, 0, 1, HK_X_POS) /* per-unit, base phi_b (xscale) */ \
+  X(theta_m, "rad", -1, 1, 0, HK_TURN, HK_X_POS)
+#define HK_BACKLASH_GEAR_U(X)    \
+  X(T_m, "N m", -1e4, 1e4, 0, 1) \
+  X(T_e, "N m", -1e4, 1e4, 0, 1)
+#define HK_BACKLASH_GEAR_Y(X)              \
+  X(w_m, "rad/s", -1e4, 1e4, 0, 1)         \
+  X(w_L, "rad/s", -1e4, 1e4, 0, 1)         \
+  X(T_g, "N m", -1e4, 1e4, 0, 1)           \
+  X(phi, "rad", -1e3, 1e3, 0, 1)           \
+  X(theta_m, "rad", -0.5, 0.5, 0, HK_TURN)
+#define HK_BACKLASH_GEAR_P(X)       \
+  X(J_m, "kg m^2", 1e-9, 1e6, 1e-3) \
+  X(J_L, "kg m^2", 1e-9, 1e6, 0.5)  \
+  X(n, "-", 1e-4, 1e4, 0.1)         \
+  X(K, "N m/rad", 1e-3, 1e12, 1000) \
+  X(delta, "rad", 0, 1, 0.005)      \
+  X(D, "N m s/rad", 0, 1e9, 0)      \
+  X(T_r, "N m", 1e-9, 1e9, 5)
+#define HK_BACKLASH_GEAR_D(X) X(rev_m)
+HK_MODEL_DECLARE(backlash_gear, HK_BACKLASH_GEAR);
 
 /** Relative speed phidot = w_m - w_L/n [rad/s]. */
 static inline hk_real hk_backlash_gear_wrel(const hk_backlash_gear *p, const hk_real *x) {

@@ -3,61 +3,24 @@
 
 #include "model_util.h"
 
-static const hk_var xs[] = {
-    {"w_1", "rad/s", -1e4, 1e4, 0, 1, HK_X_VEL},
-    {"w_2", "rad/s", -1e4, 1e4, 0, 1, HK_X_VEL},
-    {"w_L", "rad/s", -1e4, 1e4, 0, 1, HK_X_VEL},
-    {"phi_1", "rad", -1e3, 1e3, 0, 1, HK_X_POS}, /* per-unit, base phi_b (xscale) */
-    {"phi_2", "rad", -1e3, 1e3, 0, 1, HK_X_POS},
-};
-static const hk_var us[] = {
-    {"T_m1", "N m", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"T_m2", "N m", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"T_e", "N m", -1e4, 1e4, 0, 1, HK_X_OTHER},
-};
-static const hk_var ys[] = {
-    {"w_1", "rad/s", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"w_2", "rad/s", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"w_L", "rad/s", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"T_g1", "N m", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"T_g2", "N m", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"phi_1", "rad", -1e3, 1e3, 0, 1, HK_X_OTHER},
-    {"phi_2", "rad", -1e3, 1e3, 0, 1, HK_X_OTHER},
-};
-/* nominal: two 1e-3 kg m^2 motors through 10:1 reductions (n = 0.1) to a 0.5 kg m^2 load,
- * 0.005 rad backlash, K = 1000 N m/rad, rated gear torque 5 N m (phi_b = 0.01 rad) */
-static const hk_var ps[] = {
-    {"J_1", "kg m^2", 1e-9, 1e6, 1e-3, 1, HK_X_OTHER},
-    {"J_2", "kg m^2", 1e-9, 1e6, 1e-3, 1, HK_X_OTHER},
-    {"J_L", "kg m^2", 1e-9, 1e6, 0.5, 1, HK_X_OTHER},
-    {"n", "-", 1e-4, 1e4, 0.1, 1, HK_X_OTHER},
-    {"K", "N m/rad", 1e-3, 1e12, 1000, 1, HK_X_OTHER},
-    {"delta", "rad", 0, 1, 0.005, 1, HK_X_OTHER},
-    {"D", "N m s/rad", 0, 1e9, 0, 1, HK_X_OTHER},
-    {"T_r", "N m", 1e-9, 1e9, 5, 1, HK_X_OTHER},
-};
+HK_MODEL_TABLES(two_motor_backlash, HK_TWO_MOTOR_BACKLASH);
 
 static hk_status init(void *inst, const double *p, hk_msg *msg) {
   hk_two_motor_backlash *m = inst;
-  m->j1 = p[0], m->j2 = p[1], m->jl = p[2], m->k = p[4], m->delta = p[5];
-  hk_status st = hk_bl_spring_init(&m->sp, p[4], p[5], p[6], p[7], &m->phib, msg);
-  if (st == HK_OK) st = hk_coef_check(&m->inv_j1, 1 / p[0], "1/J_1", msg);
-  if (st == HK_OK) st = hk_coef_check(&m->inv_j2, 1 / p[1], "1/J_2", msg);
-  if (st == HK_OK) st = hk_coef_check(&m->inv_njl, 1 / (p[3] * p[2]), "1/(n J_L)", msg);
-  if (st == HK_OK) st = hk_coef_check(&m->inv_jl, 1 / p[2], "1/J_L", msg);
-  if (st == HK_OK) st = hk_coef_check(&m->inv_n, 1 / p[3], "1/n", msg);
+  const hk_two_motor_backlash_params *pp = HK_PARAMS(two_motor_backlash, p);
+  m->j1 = pp->J_1, m->j2 = pp->J_2, m->jl = pp->J_L, m->k = pp->K, m->delta = pp->delta;
+  hk_status st = hk_bl_spring_init(&m->sp, pp->K, pp->delta, pp->D, pp->T_r, &m->phib, msg);
+  if (st == HK_OK) st = hk_coef_check(&m->inv_j1, 1 / pp->J_1, "1/J_1", msg);
+  if (st == HK_OK) st = hk_coef_check(&m->inv_j2, 1 / pp->J_2, "1/J_2", msg);
+  if (st == HK_OK) st = hk_coef_check(&m->inv_njl, 1 / (pp->n * pp->J_L), "1/(n J_L)", msg);
+  if (st == HK_OK) st = hk_coef_check(&m->inv_jl, 1 / pp->J_L, "1/J_L", msg);
+  if (st == HK_OK) st = hk_coef_check(&m->inv_n, 1 / pp->n, "1/n", msg);
   if (st == HK_OK) st = hk_coef_check(&m->inv_phib, 1 / m->phib, "1/phi_b (phi_b = delta + T_r/K)", msg);
   if (st == HK_OK) st = hk_pu_gain_init(&m->phi_out, m->phib, "phi_b", msg);
   return st;
 }
 
-static void outputs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *y) {
-  hk_two_motor_backlash_y(inst, x, d, u, y);
-}
-
-static void derivs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *dx) {
-  hk_two_motor_backlash_dx(inst, x, d, u, dx);
-}
+HK_MODEL_SHIMS(two_motor_backlash)
 
 static void partials(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *fx,
                      hk_real *fu, hk_real *yx, hk_real *yu) {
@@ -104,20 +67,15 @@ static double energy(const void *inst, const hk_real *x, const int32_t *d) {
 
 static double xscale(const void *inst, int i) {
   const hk_two_motor_backlash *m = inst;
-  return i >= 3 ? m->phib : xs[i].scale;
+  return i >= 3 ? m->phib : hk_two_motor_backlash_xt_[i].scale;
 }
 
 const hk_model_class hk_two_motor_backlash_class = {
-    .name = "two_motor_backlash",
+    HK_MODEL_BASE(two_motor_backlash, two_motor_backlash),
+    HK_MODEL_FUNCS(two_motor_backlash),
     .section = "§3.6.4 (E12)",
     .header = "backlash/two_motor_backlash.h",
-    .cname = "two_motor_backlash",
-    .nx = 5, .nu = 3, .ny = 7, .np = 8, .nd = 0,
-    .x = xs, .u = us, .y = ys, .p = ps,
-    .size = sizeof(hk_two_motor_backlash),
     .init = init,
-    .outputs = outputs,
-    .derivs = derivs,
     .partials = partials,
     .energy = energy,
     .xscale = xscale,

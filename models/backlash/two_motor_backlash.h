@@ -32,8 +32,38 @@ typedef struct hk_two_motor_backlash {
   double j1, j2, jl, k, delta, phib; /* SI, for the energy and xscale */
 } hk_two_motor_backlash;
 
-/** The class descriptor. */
-extern const hk_model_class hk_two_motor_backlash_class;
+/* The variables, once (hk_model.h). Nominal parameters: two 1e-3 kg m^2 motors through 10:1
+ * reductions (n = 0.1) to a 0.5 kg m^2 load, 0.005 rad backlash, K = 1000 N m/rad, rated gear
+ * torque 5 N m (phi_b = 0.01 rad). */
+#define HK_TWO_MOTOR_BACKLASH_X(X)                                               \
+  X(w_1, "rad/s", -1e4, 1e4, 0, 1, HK_X_VEL)                                     \
+  X(w_2, "rad/s", -1e4, 1e4, 0, 1, HK_X_VEL)                                     \
+  X(w_L, "rad/s", -1e4, 1e4, 0, 1, HK_X_VEL)                                     \
+  X(phi_1, "rad", -1e3, 1e3, 0, 1, HK_X_POS) /* per-unit, base phi_b (xscale) */ \
+  X(phi_2, "rad", -1e3, 1e3, 0, 1, HK_X_POS)
+#define HK_TWO_MOTOR_BACKLASH_U(X) \
+  X(T_m1, "N m", -1e4, 1e4, 0, 1)  \
+  X(T_m2, "N m", -1e4, 1e4, 0, 1)  \
+  X(T_e, "N m", -1e4, 1e4, 0, 1)
+#define HK_TWO_MOTOR_BACKLASH_Y(X) \
+  X(w_1, "rad/s", -1e4, 1e4, 0, 1) \
+  X(w_2, "rad/s", -1e4, 1e4, 0, 1) \
+  X(w_L, "rad/s", -1e4, 1e4, 0, 1) \
+  X(T_g1, "N m", -1e4, 1e4, 0, 1)  \
+  X(T_g2, "N m", -1e4, 1e4, 0, 1)  \
+  X(phi_1, "rad", -1e3, 1e3, 0, 1) \
+  X(phi_2, "rad", -1e3, 1e3, 0, 1)
+#define HK_TWO_MOTOR_BACKLASH_P(X)  \
+  X(J_1, "kg m^2", 1e-9, 1e6, 1e-3) \
+  X(J_2, "kg m^2", 1e-9, 1e6, 1e-3) \
+  X(J_L, "kg m^2", 1e-9, 1e6, 0.5)  \
+  X(n, "-", 1e-4, 1e4, 0.1)         \
+  X(K, "N m/rad", 1e-3, 1e12, 1000) \
+  X(delta, "rad", 0, 1, 0.005)      \
+  X(D, "N m s/rad", 0, 1e9, 0)      \
+  X(T_r, "N m", 1e-9, 1e9, 5)
+#define HK_TWO_MOTOR_BACKLASH_D(X)
+HK_MODEL_DECLARE(two_motor_backlash, HK_TWO_MOTOR_BACKLASH);
 
 /** Relative speed of gear i (0 or 1): w_i - w_L/n [rad/s]. */
 static inline hk_real hk_two_motor_backlash_wrel(const hk_two_motor_backlash *p, const hk_real *x, int i) {

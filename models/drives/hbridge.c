@@ -3,36 +3,21 @@
 
 #include "model_util.h"
 
-static const hk_var us[] = {
-    {"d", "1", -1, 1, 0, 1, HK_X_OTHER},
-    {"i_a", "A", -1e4, 1e4, 0, 1, HK_X_OTHER},
-};
-static const hk_var ys[] = {
-    {"u_a", "V", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"i_dc", "A", -1e4, 1e4, 0, 1, HK_X_OTHER},
-};
-static const hk_var ps[] = {
-    {"U_dc", "V", 1e-3, 1e4, 24, 1, HK_X_OTHER},
-    {"R_on", "ohm", 0, 100, 0.01, 1, HK_X_OTHER},
-    {"D_t", "1", 0, 0.25, 0.01, 1, HK_X_OTHER},
-    {"i_0", "A", 0, 1e4, 0, 1, HK_X_OTHER},
-};
-static const char *const ds[] = {"n_sat", "sgn_i"};
+HK_MODEL_TABLES(hbridge, HK_HBRIDGE);
 static const uint32_t ft[] = {3u, 3u};
 
 static hk_status init(void *inst, const double *p, hk_msg *msg) {
   hk_hbridge *m = inst;
-  hk_status st = hk_coef_check(&m->udc, p[0], "U_dc", msg);
-  if (st == HK_OK) st = hk_coef_check(&m->r2, 2 * p[1], "2 R_on", msg);
-  if (st == HK_OK) st = hk_coef_check(&m->dt2, 2 * p[2], "2 D_t", msg);
-  m->zone = p[3] > 0;
-  if (st == HK_OK) st = hk_coef_check(&m->inv_i0, m->zone ? 1 / p[3] : 0.0, "1/i_0", msg);
+  const hk_hbridge_params *pp = HK_PARAMS(hbridge, p);
+  hk_status st = hk_coef_check(&m->udc, pp->U_dc, "U_dc", msg);
+  if (st == HK_OK) st = hk_coef_check(&m->r2, 2 * pp->R_on, "2 R_on", msg);
+  if (st == HK_OK) st = hk_coef_check(&m->dt2, 2 * pp->D_t, "2 D_t", msg);
+  m->zone = pp->i_0 > 0;
+  if (st == HK_OK) st = hk_coef_check(&m->inv_i0, m->zone ? 1 / pp->i_0 : 0.0, "1/i_0", msg);
   return st;
 }
 
-static void outputs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *y) {
-  hk_hbridge_y(inst, x, d, u, y);
-}
+HK_MODEL_Y_SHIM(hbridge)
 
 /* once per step: count a saturated command, freeze the dead-time sign (catalogue §0.2 item 3) */
 static void update(const void *inst, hk_real *x, int32_t *d, const hk_real *u) {
@@ -57,17 +42,12 @@ static void partials(const void *inst, const hk_real *x, const int32_t *d, const
 }
 
 const hk_model_class hk_hbridge_class = {
-    .name = "hbridge",
+    HK_MODEL_BASE(hbridge, hbridge),
+    .outputs = hk_hbridge_outputs_,
     .section = "test-bench drive feeding E5 (§3.3): averaged PWM",
     .header = "drives/hbridge.h",
-    .cname = "hbridge",
-    .nx = 0, .nu = 2, .ny = 2, .np = 4, .nd = 2,
-    .u = us, .y = ys, .p = ps,
-    .d_names = ds,
     .feedthrough = ft,
-    .size = sizeof(hk_hbridge),
     .init = init,
-    .outputs = outputs,
     .partials = partials,
     .update = update,
 };

@@ -44,8 +44,21 @@ typedef struct hk_hbridge {
   int zone;                     /* i_0 > 0: continuous sign */
 } hk_hbridge;
 
-/** The class descriptor. */
-extern const hk_model_class hk_hbridge_class;
+/* The variables, once (hk_model.h): no state; inputs, outputs, parameters, discrete states. */
+#define HK_HBRIDGE_X(X)
+#define HK_HBRIDGE_U(X)             \
+  X(d, "1", -1, 1, 0, 1)            \
+  X(i_a, "A", -1e4, 1e4, 0, 1)
+#define HK_HBRIDGE_Y(X)             \
+  X(u_a, "V", -1e4, 1e4, 0, 1)      \
+  X(i_dc, "A", -1e4, 1e4, 0, 1)
+#define HK_HBRIDGE_P(X)             \
+  X(U_dc, "V", 1e-3, 1e4, 24)       \
+  X(R_on, "ohm", 0, 100, 0.01)      \
+  X(D_t, "1", 0, 0.25, 0.01)        \
+  X(i_0, "A", 0, 1e4, 0)
+#define HK_HBRIDGE_D(X) X(n_sat) X(sgn_i)
+HK_MODEL_DECLARE(hbridge, HK_HBRIDGE);
 
 /** The dead-time sign s: clamp(i_a/i_0, -1, 1), or the sign frozen in d[1]. */
 static inline hk_real hk_hbridge_sign(const hk_hbridge *p, const int32_t *d, hk_real i_a) {

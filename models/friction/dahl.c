@@ -5,41 +5,31 @@
 
 #include "model_util.h"
 
-static const hk_var xs[] = {{"Fd", "N", -2, 2, 0, 1, HK_X_OTHER}}; /* F* = F/F_c, base F_c: xscale */
-static const hk_var us[] = {{"v", "m/s", -1e4, 1e4, 0, 1, HK_X_OTHER}};
-static const hk_var ys[] = {{"F", "N", -1e4, 1e4, 0, 1, HK_X_OTHER}};
-/* nominal: Figure 5.6 */
-static const hk_var ps[] = {
-    {"sigma", "N/m", 1e-9, 1e12, 0.5, 1, HK_X_OTHER},
-    {"F_c", "N", 1e-9, 1e6, 2.0, 1, HK_X_OTHER},
-};
-static const hk_var xs_rot[] = {{"Td", "N m", -2, 2, 0, 1, HK_X_OTHER}};
-static const hk_var us_rot[] = {{"w", "rad/s", -1e4, 1e4, 0, 1, HK_X_OTHER}};
-static const hk_var ys_rot[] = {{"T", "N m", -1e4, 1e4, 0, 1, HK_X_OTHER}};
-static const hk_var ps_rot[] = {
-    {"sigma", "N m/rad", 1e-9, 1e12, 0.5, 1, HK_X_OTHER},
-    {"F_c", "N m", 1e-9, 1e6, 2.0, 1, HK_X_OTHER},
-};
+HK_MODEL_TABLES(dahl, HK_DAHL);
+HK_MODEL_TABLES(dahl_rot, HK_DAHL_ROT);
 
-static hk_status init(void *inst, const double *p, hk_msg *msg) {
-  hk_dahl *m = inst;
-  double k = p[0] / p[1];
+static hk_status init_common(hk_dahl *m, double sigma, double F_c, hk_msg *msg) {
+  double k = sigma / F_c;
   double hi = hk_dpow2_sqrt(k); /* a power of two: exact scaling */
   hk_status st = hk_coef_check(&m->k_hi, hi, "sigma/F_c (factor 1)", msg);
   if (st == HK_OK) st = hk_coef_check(&m->k_lo, k / hi, "sigma/F_c (factor 2)", msg);
-  if (st == HK_OK) st = hk_coef_check(&m->fc, p[1], "F_c", msg);
-  m->sigma = p[0];
-  m->fc_si = p[1];
+  if (st == HK_OK) st = hk_coef_check(&m->fc, F_c, "F_c", msg);
+  m->sigma = sigma;
+  m->fc_si = F_c;
   return st;
 }
 
-static void outputs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *y) {
-  hk_dahl_y(inst, x, d, u, y);
+static hk_status init(void *inst, const double *p, hk_msg *msg) {
+  const hk_dahl_params *pp = HK_PARAMS(dahl, p);
+  return init_common(inst, pp->sigma, pp->F_c, msg);
 }
 
-static void derivs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *dx) {
-  hk_dahl_dx(inst, x, d, u, dx);
+static hk_status init_rot(void *inst, const double *p, hk_msg *msg) {
+  const hk_dahl_rot_params *pp = HK_PARAMS(dahl_rot, p);
+  return init_common(inst, pp->sigma, pp->F_c, msg);
 }
+
+HK_MODEL_SHIMS(dahl)
 
 static void partials(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *fx,
                      hk_real *fu, hk_real *yx, hk_real *yu) {
@@ -64,13 +54,11 @@ static double xscale(const void *inst, int i) {
   return ((const hk_dahl *)inst)->fc_si;
 }
 
-#define HK_DAHL_CLASS(NAME, X, U, Y, P)                                                        \
-  {                                                                                          \
-    .name = NAME, .section = "§5.3.2-5.3.3 (F4)", .header = "friction/dahl.h", .cname = "dahl", \
-    .nx = 1, .nu = 1, .ny = 1, .np = 2, .nd = 0, .x = X, .u = U, .y = Y, .p = P,              \
-    .size = sizeof(hk_dahl), .init = init, .outputs = outputs, .derivs = derivs, .partials = partials, \
-    .energy = energy, .xscale = xscale,                                                       \
+#define HK_DAHL_CLASS(NAME, INIT)                                                                \
+  {                                                                                            \
+    HK_MODEL_BASE(NAME, dahl), HK_MODEL_FUNCS(dahl), .section = "§5.3.2-5.3.3 (F4)",           \
+    .header = "friction/dahl.h", .init = INIT, .partials = partials, .energy = energy, .xscale = xscale, \
   }
 
-const hk_model_class hk_dahl_class = HK_DAHL_CLASS("dahl", xs, us, ys, ps);
-const hk_model_class hk_dahl_rot_class = HK_DAHL_CLASS("dahl_rot", xs_rot, us_rot, ys_rot, ps_rot);
+const hk_model_class hk_dahl_class = HK_DAHL_CLASS(dahl, init);
+const hk_model_class hk_dahl_rot_class = HK_DAHL_CLASS(dahl_rot, init_rot);

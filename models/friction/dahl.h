@@ -28,10 +28,25 @@ typedef struct hk_dahl {
   double fc_si, sigma;    /* SI: the state base and the energy */
 } hk_dahl;
 
+/* The variables, once (hk_model.h). Nominal parameters: Figure 5.6. */
 /** Translational class: v [m/s] in, F [N] out. */
-extern const hk_model_class hk_dahl_class;
+#define HK_DAHL_X(X) X(Fd, "N", -2, 2, 0, 1, HK_X_OTHER) /* F* = F/F_c, base F_c: xscale */
+#define HK_DAHL_U(X) X(v, "m/s", -1e4, 1e4, 0, 1)
+#define HK_DAHL_Y(X) X(F, "N", -1e4, 1e4, 0, 1)
+#define HK_DAHL_P(X)                   \
+  X(sigma, "N/m", 1e-9, 1e12, 0.5)     \
+  X(F_c, "N", 1e-9, 1e6, 2.0)
+#define HK_DAHL_D(X)
+HK_MODEL_DECLARE(dahl, HK_DAHL);
 /** Rotational class: w [rad/s] in, T [N m] out. */
-extern const hk_model_class hk_dahl_rot_class;
+#define HK_DAHL_ROT_X(X) X(Td, "N m", -2, 2, 0, 1, HK_X_OTHER)
+#define HK_DAHL_ROT_U(X) X(w, "rad/s", -1e4, 1e4, 0, 1)
+#define HK_DAHL_ROT_Y(X) X(T, "N m", -1e4, 1e4, 0, 1)
+#define HK_DAHL_ROT_P(X)                 \
+  X(sigma, "N m/rad", 1e-9, 1e12, 0.5)   \
+  X(F_c, "N m", 1e-9, 1e6, 2.0)
+#define HK_DAHL_ROT_D(X)
+HK_MODEL_DECLARE(dahl_rot, HK_DAHL_ROT);
 
 /** Outputs, uniform signature (hilkit compose). */
 static inline void hk_dahl_y(const hk_dahl *p, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *y) {

@@ -32,10 +32,22 @@ typedef struct hk_elastoplastic {
   hk_real zb; /* sigma_0 z_b / F_s, below F_c/F_s */
 } hk_elastoplastic;
 
+/* The variables, once (hk_model.h), the bristle lists of friction_util.h plus z_b.
+ * Nominal: the LuGre literature contact (F6) with z_b at 0.5 F_c/sigma_0. */
 /** Translational class: v [m/s] in, F [N] out. */
-extern const hk_model_class hk_elastoplastic_class;
+#define HK_ELASTOPLASTIC_X(X) HK_BRISTLE_X(X)
+#define HK_ELASTOPLASTIC_U(X) HK_BRISTLE_U(X)
+#define HK_ELASTOPLASTIC_Y(X) HK_BRISTLE_Y(X)
+#define HK_ELASTOPLASTIC_P(X) HK_BRISTLE_P(X) X(z_b, "m", 1e-15, 1e3, 5e-6)
+#define HK_ELASTOPLASTIC_D(X)
+HK_MODEL_DECLARE(elastoplastic, HK_ELASTOPLASTIC);
 /** Rotational class: w [rad/s] in, T [N m] out. */
-extern const hk_model_class hk_elastoplastic_rot_class;
+#define HK_ELASTOPLASTIC_ROT_X(X) HK_BRISTLE_ROT_X(X)
+#define HK_ELASTOPLASTIC_ROT_U(X) HK_BRISTLE_ROT_U(X)
+#define HK_ELASTOPLASTIC_ROT_Y(X) HK_BRISTLE_ROT_Y(X)
+#define HK_ELASTOPLASTIC_ROT_P(X) HK_BRISTLE_ROT_P(X) X(z_b, "rad", 1e-15, 1e3, 5e-6)
+#define HK_ELASTOPLASTIC_ROT_D(X)
+HK_MODEL_DECLARE(elastoplastic_rot, HK_ELASTOPLASTIC_ROT);
 
 /** alpha(z*, v) of (5.57) with z*_max = g*, and its partials in *az = d/dz*, *ag = d/dg*. */
 static inline hk_real hk_elastoplastic_alpha(hk_real z, hk_real v, hk_real g, hk_real zb, hk_real *az, hk_real *ag) {

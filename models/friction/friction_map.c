@@ -3,54 +3,41 @@
 
 #include "model_util.h"
 
-static const hk_var us[] = {{"v", "m/s", -1e4, 1e4, 0, 1, HK_X_OTHER}};
-static const hk_var ys[] = {{"F", "N", -1e4, 1e4, 0, 1, HK_X_OTHER}};
-static const hk_var ps[] = {
-    {"F_c", "N", 0, 1e6, 1.0, 1, HK_X_OTHER},
-    {"F_s", "N", 0, 1e6, 1.5, 1, HK_X_OTHER},
-    {"v_s", "m/s", 1e-9, 1e6, 0.01, 1, HK_X_OTHER},
-    {"F_v", "N s/m", 0, 1e6, 0.4, 1, HK_X_OTHER},
-    {"form", "-", 0, 2, 2, 1, HK_X_OTHER},
-    {"F_c_neg", "N", 0, 1e6, 1.0, 1, HK_X_OTHER},
-    {"F_s_neg", "N", 0, 1e6, 1.5, 1, HK_X_OTHER},
-};
-static const hk_var us_rot[] = {{"w", "rad/s", -1e4, 1e4, 0, 1, HK_X_OTHER}};
-static const hk_var ys_rot[] = {{"T", "N m", -1e4, 1e4, 0, 1, HK_X_OTHER}};
-static const hk_var ps_rot[] = {
-    {"F_c", "N m", 0, 1e6, 1.0, 1, HK_X_OTHER},
-    {"F_s", "N m", 0, 1e6, 1.5, 1, HK_X_OTHER},
-    {"v_s", "rad/s", 1e-9, 1e6, 0.01, 1, HK_X_OTHER},
-    {"F_v", "N m s/rad", 0, 1e6, 0.4, 1, HK_X_OTHER},
-    {"form", "-", 0, 2, 2, 1, HK_X_OTHER},
-    {"F_c_neg", "N m", 0, 1e6, 1.0, 1, HK_X_OTHER},
-    {"F_s_neg", "N m", 0, 1e6, 1.5, 1, HK_X_OTHER},
-};
+HK_MODEL_TABLES(friction_map, HK_FRICTION_MAP);
+HK_MODEL_TABLES(friction_map_rot, HK_FRICTION_MAP_ROT);
 static const uint32_t feed[] = {0x1u};
 
-static hk_status init(void *inst, const double *p, hk_msg *msg) {
-  hk_friction_map *m = inst;
-  if (p[1] < p[0] || p[6] < p[5]) {
-    int n = p[6] < p[5];
+static hk_status init_common(hk_friction_map *m, double F_c, double F_s, double v_s, double F_v, double form,
+                             double F_c_neg, double F_s_neg, hk_msg *msg) {
+  if (F_s < F_c || F_s_neg < F_c_neg) {
+    int n = F_s_neg < F_c_neg;
     hk_msgf(msg, "%s = %g < %s = %g: the stiction level must be at least the Coulomb level", n ? "F_s_neg" : "F_s",
-            p[n ? 6 : 1], n ? "F_c_neg" : "F_c", p[n ? 5 : 0]);
+            n ? F_s_neg : F_s, n ? "F_c_neg" : "F_c", n ? F_c_neg : F_c);
     return HK_EINVAL;
   }
-  hk_status st = hk_stribeck_init(&m->pos, p[0], p[1], p[2], p[4], 1.0, msg);
-  if (st == HK_OK) st = hk_stribeck_init(&m->neg, p[5], p[6], p[2], p[4], 1.0, msg);
-  if (st == HK_OK) st = hk_coef_check(&m->fv, p[3], "F_v", msg);
+  hk_status st = hk_stribeck_init(&m->pos, F_c, F_s, v_s, form, 1.0, msg);
+  if (st == HK_OK) st = hk_stribeck_init(&m->neg, F_c_neg, F_s_neg, v_s, form, 1.0, msg);
+  if (st == HK_OK) st = hk_coef_check(&m->fv, F_v, "F_v", msg);
   return st;
 }
 
-static void outputs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *y) {
-  hk_friction_map_y(inst, x, d, u, y);
+static hk_status init(void *inst, const double *p, hk_msg *msg) {
+  const hk_friction_map_params *pp = HK_PARAMS(friction_map, p);
+  return init_common(inst, pp->F_c, pp->F_s, pp->v_s, pp->F_v, pp->form, pp->F_c_neg, pp->F_s_neg, msg);
 }
 
-#define HK_FMAP_CLASS(NAME, U, Y, P)                                                            \
-  {                                                                                           \
-    .name = NAME, .section = "§5.2.1-5.2.2 (F1)", .header = "friction/friction_map.h",          \
-    .cname = "friction_map", .nx = 0, .nu = 1, .ny = 1, .np = 7, .nd = 0, .u = U, .y = Y, .p = P, \
-    .feedthrough = feed, .size = sizeof(hk_friction_map), .init = init, .outputs = outputs,     \
+static hk_status init_rot(void *inst, const double *p, hk_msg *msg) {
+  const hk_friction_map_rot_params *pp = HK_PARAMS(friction_map_rot, p);
+  return init_common(inst, pp->F_c, pp->F_s, pp->v_s, pp->F_v, pp->form, pp->F_c_neg, pp->F_s_neg, msg);
+}
+
+HK_MODEL_Y_SHIM(friction_map)
+
+#define HK_FMAP_CLASS(NAME, INIT)                                                                  \
+  {                                                                                              \
+    HK_MODEL_BASE(NAME, friction_map), .section = "§5.2.1-5.2.2 (F1)", .header = "friction/friction_map.h", \
+    .feedthrough = feed, .init = INIT, .outputs = hk_friction_map_outputs_,                      \
   }
 
-const hk_model_class hk_friction_map_class = HK_FMAP_CLASS("friction_map", us, ys, ps);
-const hk_model_class hk_friction_map_rot_class = HK_FMAP_CLASS("friction_map_rot", us_rot, ys_rot, ps_rot);
+const hk_model_class hk_friction_map_class = HK_FMAP_CLASS(friction_map, init);
+const hk_model_class hk_friction_map_rot_class = HK_FMAP_CLASS(friction_map_rot, init_rot);

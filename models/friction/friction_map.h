@@ -33,10 +33,35 @@ typedef struct hk_friction_map {
   hk_real fv;           /* F_v */
 } hk_friction_map;
 
+/* The variables, once (hk_model.h). */
 /** Translational class: v [m/s] in, F [N] out. */
-extern const hk_model_class hk_friction_map_class;
+#define HK_FRICTION_MAP_X(X)
+#define HK_FRICTION_MAP_U(X) X(v, "m/s", -1e4, 1e4, 0, 1)
+#define HK_FRICTION_MAP_Y(X) X(F, "N", -1e4, 1e4, 0, 1)
+#define HK_FRICTION_MAP_P(X)            \
+  X(F_c, "N", 0, 1e6, 1.0)              \
+  X(F_s, "N", 0, 1e6, 1.5)              \
+  X(v_s, "m/s", 1e-9, 1e6, 0.01)        \
+  X(F_v, "N s/m", 0, 1e6, 0.4)          \
+  X(form, "-", 0, 2, 2)                 \
+  X(F_c_neg, "N", 0, 1e6, 1.0)          \
+  X(F_s_neg, "N", 0, 1e6, 1.5)
+#define HK_FRICTION_MAP_D(X)
+HK_MODEL_DECLARE(friction_map, HK_FRICTION_MAP);
 /** Rotational class: w [rad/s] in, T [N m] out. */
-extern const hk_model_class hk_friction_map_rot_class;
+#define HK_FRICTION_MAP_ROT_X(X)
+#define HK_FRICTION_MAP_ROT_U(X) X(w, "rad/s", -1e4, 1e4, 0, 1)
+#define HK_FRICTION_MAP_ROT_Y(X) X(T, "N m", -1e4, 1e4, 0, 1)
+#define HK_FRICTION_MAP_ROT_P(X)        \
+  X(F_c, "N m", 0, 1e6, 1.0)            \
+  X(F_s, "N m", 0, 1e6, 1.5)            \
+  X(v_s, "rad/s", 1e-9, 1e6, 0.01)      \
+  X(F_v, "N m s/rad", 0, 1e6, 0.4)      \
+  X(form, "-", 0, 2, 2)                 \
+  X(F_c_neg, "N m", 0, 1e6, 1.0)        \
+  X(F_s_neg, "N m", 0, 1e6, 1.5)
+#define HK_FRICTION_MAP_ROT_D(X)
+HK_MODEL_DECLARE(friction_map_rot, HK_FRICTION_MAP_ROT);
 
 /** The map F(v), with sgn(0) = 0. */
 static inline hk_real hk_friction_map_force(const hk_friction_map *p, hk_real v) {

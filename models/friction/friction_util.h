@@ -123,21 +123,24 @@ typedef struct hk_bristle {
   double fs_si, s0_si; /**< F_s, sigma_0 (SI: the z base and the energy) */
 } hk_bristle;
 
-/** Parameter order shared by F6 and F7: sigma_0, sigma_1, sigma_2, F_c, F_s, v_s. */
-static inline hk_status hk_bristle_init(hk_bristle *b, const double *p, hk_msg *msg) {
-  if (p[4] < p[3]) {
-    hk_msgf(msg, "F_s = %g < F_c = %g: the stiction level F_s must be at least the Coulomb level F_c", p[4], p[3]);
+/** Derive the bristle coefficients from the parameters F6 and F7 share (SI). */
+static inline hk_status hk_bristle_init(hk_bristle *b, double sigma_0, double sigma_1, double sigma_2, double F_c,
+                                        double F_s, double v_s, hk_msg *msg) {
+  if (F_s < F_c) {
+    hk_msgf(msg, "F_s = %g < F_c = %g: the stiction level F_s must be at least the Coulomb level F_c", F_s, F_c);
     return HK_EINVAL;
   }
-  hk_status st = hk_stribeck_init(&b->g, p[3], p[4], p[5], HK_STRIBECK_ARMSTRONG, p[4], msg);
-  if (st == HK_OK) st = hk_coef_check(&b->a, p[0] * p[5] / p[4], "sigma_0 v_s/F_s", msg);
-  if (st == HK_OK) st = hk_coef_check(&b->c1, p[1] * p[5], "sigma_1 v_s", msg);
-  if (st == HK_OK) st = hk_coef_check(&b->s2, p[2], "sigma_2", msg);
-  if (st == HK_OK) st = hk_coef_check(&b->fs, p[4], "F_s", msg);
-  b->fs_si = p[4];
-  b->s0_si = p[0];
+  hk_status st = hk_stribeck_init(&b->g, F_c, F_s, v_s, HK_STRIBECK_ARMSTRONG, F_s, msg);
+  if (st == HK_OK) st = hk_coef_check(&b->a, sigma_0 * v_s / F_s, "sigma_0 v_s/F_s", msg);
+  if (st == HK_OK) st = hk_coef_check(&b->c1, sigma_1 * v_s, "sigma_1 v_s", msg);
+  if (st == HK_OK) st = hk_coef_check(&b->s2, sigma_2, "sigma_2", msg);
+  if (st == HK_OK) st = hk_coef_check(&b->fs, F_s, "F_s", msg);
+  b->fs_si = F_s;
+  b->s0_si = sigma_0;
   return st;
 }
+/** hk_bristle_init's parameters read by name from the parameter struct pp of any F6/F7 class. */
+#define HK_BRISTLE_ARGS(pp) (pp)->sigma_0, (pp)->sigma_1, (pp)->sigma_2, (pp)->F_c, (pp)->F_s, (pp)->v_s
 
 /** Intermediate values at (z*, v), for the outputs, derivatives and partials. */
 typedef struct hk_bristle_pt {
@@ -194,29 +197,29 @@ static inline double hk_bristle_energy(const hk_bristle *b, hk_real z) {
 
 /* ---- metadata shared by the F6 and F7 classes (translational / rotational) ---------- */
 
-/** State, input and output rows (the state's base F_s/sigma_0 comes from xscale). */
-#define HK_BRISTLE_X {"z", "m", -2, 2, 0, 1, HK_X_OTHER}
-#define HK_BRISTLE_U {"v", "m/s", -1e4, 1e4, 0, 1, HK_X_OTHER}
-#define HK_BRISTLE_Y {"F", "N", -1e4, 1e4, 0, 1, HK_X_OTHER}
-#define HK_BRISTLE_X_ROT {"z", "rad", -2, 2, 0, 1, HK_X_OTHER}
-#define HK_BRISTLE_U_ROT {"w", "rad/s", -1e4, 1e4, 0, 1, HK_X_OTHER}
-#define HK_BRISTLE_Y_ROT {"T", "N m", -1e4, 1e4, 0, 1, HK_X_OTHER}
-/** The six parameter rows sigma_0 .. v_s; nominal: Canudas de Wit et al. (1995), catalogue F6
+/** State, input and output lists (hk_model.h; the state's base F_s/sigma_0 comes from xscale). */
+#define HK_BRISTLE_X(X) X(z, "m", -2, 2, 0, 1, HK_X_OTHER)
+#define HK_BRISTLE_U(X) X(v, "m/s", -1e4, 1e4, 0, 1)
+#define HK_BRISTLE_Y(X) X(F, "N", -1e4, 1e4, 0, 1)
+#define HK_BRISTLE_ROT_X(X) X(z, "rad", -2, 2, 0, 1, HK_X_OTHER)
+#define HK_BRISTLE_ROT_U(X) X(w, "rad/s", -1e4, 1e4, 0, 1)
+#define HK_BRISTLE_ROT_Y(X) X(T, "N m", -1e4, 1e4, 0, 1)
+/** The six parameters sigma_0 .. v_s; nominal: Canudas de Wit et al. (1995), catalogue F6
  *  (not passive by (5.54)). */
-#define HK_BRISTLE_PARAMS                                                  \
-  {"sigma_0", "N/m", 1e-6, 1e9, 1e5, 1, HK_X_OTHER},                       \
-  {"sigma_1", "N s/m", 0, 1e9, 316.227766, 1, HK_X_OTHER},                 \
-  {"sigma_2", "N s/m", 0, 1e9, 0.4, 1, HK_X_OTHER},                        \
-  {"F_c", "N", 1e-9, 1e6, 1.0, 1, HK_X_OTHER},                             \
-  {"F_s", "N", 1e-9, 1e6, 1.5, 1, HK_X_OTHER},                             \
-  {"v_s", "m/s", 1e-9, 1e6, 1e-3, 1, HK_X_OTHER}
-#define HK_BRISTLE_PARAMS_ROT                                              \
-  {"sigma_0", "N m/rad", 1e-6, 1e9, 1e5, 1, HK_X_OTHER},                   \
-  {"sigma_1", "N m s/rad", 0, 1e9, 316.227766, 1, HK_X_OTHER},             \
-  {"sigma_2", "N m s/rad", 0, 1e9, 0.4, 1, HK_X_OTHER},                    \
-  {"F_c", "N m", 1e-9, 1e6, 1.0, 1, HK_X_OTHER},                           \
-  {"F_s", "N m", 1e-9, 1e6, 1.5, 1, HK_X_OTHER},                           \
-  {"v_s", "rad/s", 1e-9, 1e6, 1e-3, 1, HK_X_OTHER}
+#define HK_BRISTLE_P(X)                         \
+  X(sigma_0, "N/m", 1e-6, 1e9, 1e5)             \
+  X(sigma_1, "N s/m", 0, 1e9, 316.227766)       \
+  X(sigma_2, "N s/m", 0, 1e9, 0.4)              \
+  X(F_c, "N", 1e-9, 1e6, 1.0)                   \
+  X(F_s, "N", 1e-9, 1e6, 1.5)                   \
+  X(v_s, "m/s", 1e-9, 1e6, 1e-3)
+#define HK_BRISTLE_ROT_P(X)                     \
+  X(sigma_0, "N m/rad", 1e-6, 1e9, 1e5)         \
+  X(sigma_1, "N m s/rad", 0, 1e9, 316.227766)   \
+  X(sigma_2, "N m s/rad", 0, 1e9, 0.4)          \
+  X(F_c, "N m", 1e-9, 1e6, 1.0)                 \
+  X(F_s, "N m", 1e-9, 1e6, 1.5)                 \
+  X(v_s, "rad/s", 1e-9, 1e6, 1e-3)
 
 /** The z* base F_s/sigma_0 (m or rad), for the classes' xscale. */
 static inline double hk_bristle_zbase(const hk_bristle *b) { return b->fs_si / b->s0_si; }

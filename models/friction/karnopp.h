@@ -49,10 +49,45 @@ typedef struct hk_karnopp {
   double m_si;        /* SI, for the energy */
 } hk_karnopp;
 
+/* The variables, once (hk_model.h). */
 /** Translational class: F_a [N] in; v [m/s], F_f [N], x [m] out. */
-extern const hk_model_class hk_karnopp_class;
+#define HK_KARNOPP_X(X)                       \
+  X(v, "m/s", -1e4, 1e4, 0, 1, HK_X_VEL)      \
+  X(x, "m", -3e4, 3e4, 0, 1, HK_X_POS)
+#define HK_KARNOPP_U(X) X(F_a, "N", -1e4, 1e4, 0, 1)
+#define HK_KARNOPP_Y(X)                 \
+  X(v, "m/s", -1e4, 1e4, 0, 1)          \
+  X(F_f, "N", -1e4, 1e4, 0, 1)          \
+  X(x, "m", -3e4, 3e4, 0, 1)
+#define HK_KARNOPP_P(X)                 \
+  X(m, "kg", 1e-9, 1e9, 1.0)            \
+  X(F_c, "N", 0, 1e6, 1.0)              \
+  X(F_s, "N", 0, 1e6, 1.5)              \
+  X(v_s, "m/s", 1e-9, 1e6, 0.01)        \
+  X(F_v, "N s/m", 0, 1e6, 0.4)          \
+  X(delta, "m/s", 1e-9, 1e3, 1e-3)      \
+  X(form, "-", 0, 2, 1)
+#define HK_KARNOPP_D(X) X(mode) X(dir)
+HK_MODEL_DECLARE(karnopp, HK_KARNOPP);
 /** Rotational class: T_a [N m] in; w [rad/s], T_f [N m], theta [turns, scale HK_TURN] out. */
-extern const hk_model_class hk_karnopp_rot_class;
+#define HK_KARNOPP_ROT_X(X)                          \
+  X(w, "rad/s", -1e4, 1e4, 0, 1, HK_X_VEL)           \
+  X(theta, "rad", -0.5, 0.5, 0, HK_TURN, HK_X_POS)
+#define HK_KARNOPP_ROT_U(X) X(T_a, "N m", -1e4, 1e4, 0, 1)
+#define HK_KARNOPP_ROT_Y(X)                  \
+  X(w, "rad/s", -1e4, 1e4, 0, 1)             \
+  X(T_f, "N m", -1e4, 1e4, 0, 1)             \
+  X(theta, "rad", -0.5, 0.5, 0, HK_TURN)
+#define HK_KARNOPP_ROT_P(X)              \
+  X(J, "kg m^2", 1e-9, 1e9, 0.01)        \
+  X(F_c, "N m", 0, 1e6, 0.5)             \
+  X(F_s, "N m", 0, 1e6, 0.6)             \
+  X(v_s, "rad/s", 1e-9, 1e6, 0.1)        \
+  X(F_v, "N m s/rad", 0, 1e6, 0.01)      \
+  X(delta, "rad/s", 1e-9, 1e3, 0.01)     \
+  X(form, "-", 0, 2, 1)
+#define HK_KARNOPP_ROT_D(X) X(mode) X(dir) X(rev)
+HK_MODEL_DECLARE(karnopp_rot, HK_KARNOPP_ROT);
 
 /** The mode in force for a step and the slip direction in *s (before the first update: the
  *  same rule applied to the state alone). */

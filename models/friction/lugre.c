@@ -3,24 +3,21 @@
 
 #include "model_util.h"
 
-static const hk_var xs[] = {HK_BRISTLE_X}, us[] = {HK_BRISTLE_U}, ys[] = {HK_BRISTLE_Y};
-static const hk_var ps[] = {HK_BRISTLE_PARAMS};
-static const hk_var xs_rot[] = {HK_BRISTLE_X_ROT}, us_rot[] = {HK_BRISTLE_U_ROT}, ys_rot[] = {HK_BRISTLE_Y_ROT};
-static const hk_var ps_rot[] = {HK_BRISTLE_PARAMS_ROT};
+HK_MODEL_TABLES(lugre, HK_LUGRE);
+HK_MODEL_TABLES(lugre_rot, HK_LUGRE_ROT);
 static const uint32_t feed[] = {0x1u};
 
 static hk_status init(void *inst, const double *p, hk_msg *msg) {
   hk_lugre *m = inst;
-  return hk_bristle_init(&m->b, p, msg);
+  return hk_bristle_init(&m->b, HK_BRISTLE_ARGS(HK_PARAMS(lugre, p)), msg);
 }
 
-static void outputs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *y) {
-  hk_lugre_y(inst, x, d, u, y);
+static hk_status init_rot(void *inst, const double *p, hk_msg *msg) {
+  hk_lugre *m = inst;
+  return hk_bristle_init(&m->b, HK_BRISTLE_ARGS(HK_PARAMS(lugre_rot, p)), msg);
 }
 
-static void derivs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *dx) {
-  hk_lugre_dx(inst, x, d, u, dx);
-}
+HK_MODEL_SHIMS(lugre)
 
 static void partials(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *fx,
                      hk_real *fu, hk_real *yx, hk_real *yu) {
@@ -42,13 +39,12 @@ static double xscale(const void *inst, int i) {
   return hk_bristle_zbase(&((const hk_lugre *)inst)->b);
 }
 
-#define HK_LUGRE_CLASS(NAME, X, U, Y, P)                                                      \
-  {                                                                                         \
-    .name = NAME, .section = "§5.3.4-5.3.5 (F6)", .header = "friction/lugre.h", .cname = "lugre", \
-    .nx = 1, .nu = 1, .ny = 1, .np = 6, .nd = 0, .x = X, .u = U, .y = Y, .p = P, .feedthrough = feed, \
-    .size = sizeof(hk_lugre), .init = init, .outputs = outputs, .derivs = derivs, .partials = partials, \
-    .energy = energy, .xscale = xscale,                                                      \
+#define HK_LUGRE_CLASS(NAME, INIT)                                                                    \
+  {                                                                                                 \
+    HK_MODEL_BASE(NAME, lugre), HK_MODEL_FUNCS(lugre), .section = "§5.3.4-5.3.5 (F6)",              \
+    .header = "friction/lugre.h", .feedthrough = feed, .init = INIT, .partials = partials, .energy = energy, \
+    .xscale = xscale,                                                                               \
   }
 
-const hk_model_class hk_lugre_class = HK_LUGRE_CLASS("lugre", xs, us, ys, ps);
-const hk_model_class hk_lugre_rot_class = HK_LUGRE_CLASS("lugre_rot", xs_rot, us_rot, ys_rot, ps_rot);
+const hk_model_class hk_lugre_class = HK_LUGRE_CLASS(lugre, init);
+const hk_model_class hk_lugre_rot_class = HK_LUGRE_CLASS(lugre_rot, init_rot);

@@ -31,10 +31,21 @@ typedef struct hk_lugre {
   hk_bristle b;
 } hk_lugre;
 
+/* The variables, once (hk_model.h), the bristle lists of friction_util.h. */
 /** Translational class: v [m/s] in, F [N] out. */
-extern const hk_model_class hk_lugre_class;
+#define HK_LUGRE_X(X) HK_BRISTLE_X(X)
+#define HK_LUGRE_U(X) HK_BRISTLE_U(X)
+#define HK_LUGRE_Y(X) HK_BRISTLE_Y(X)
+#define HK_LUGRE_P(X) HK_BRISTLE_P(X)
+#define HK_LUGRE_D(X)
+HK_MODEL_DECLARE(lugre, HK_LUGRE);
 /** Rotational class: w [rad/s] in, T [N m] out. */
-extern const hk_model_class hk_lugre_rot_class;
+#define HK_LUGRE_ROT_X(X) HK_BRISTLE_ROT_X(X)
+#define HK_LUGRE_ROT_U(X) HK_BRISTLE_ROT_U(X)
+#define HK_LUGRE_ROT_Y(X) HK_BRISTLE_ROT_Y(X)
+#define HK_LUGRE_ROT_P(X) HK_BRISTLE_ROT_P(X)
+#define HK_LUGRE_ROT_D(X)
+HK_MODEL_DECLARE(lugre_rot, HK_LUGRE_ROT);
 
 /** Outputs, uniform signature (hilkit compose). u = (v). */
 static inline void hk_lugre_y(const hk_lugre *p, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *y) {

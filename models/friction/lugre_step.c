@@ -3,16 +3,20 @@
 
 #include "model_util.h"
 
-static const hk_var xs[] = {HK_BRISTLE_X}, us[] = {HK_BRISTLE_U}, ys[] = {HK_BRISTLE_Y};
-static const hk_var ps[] = {HK_BRISTLE_PARAMS};
-static const hk_var xs_rot[] = {HK_BRISTLE_X_ROT}, us_rot[] = {HK_BRISTLE_U_ROT}, ys_rot[] = {HK_BRISTLE_Y_ROT};
-static const hk_var ps_rot[] = {HK_BRISTLE_PARAMS_ROT};
+HK_MODEL_TABLES(lugre_step, HK_LUGRE_STEP);
+HK_MODEL_TABLES(lugre_step_rot, HK_LUGRE_STEP_ROT);
 static const uint32_t feed[] = {0x1u};
 
 static hk_status init(void *inst, const double *p, hk_msg *msg) {
   hk_lugre_step *m = inst;
   m->ah = HK_R(0);
-  return hk_bristle_init(&m->b, p, msg);
+  return hk_bristle_init(&m->b, HK_BRISTLE_ARGS(HK_PARAMS(lugre_step, p)), msg);
+}
+
+static hk_status init_rot(void *inst, const double *p, hk_msg *msg) {
+  hk_lugre_step *m = inst;
+  m->ah = HK_R(0);
+  return hk_bristle_init(&m->b, HK_BRISTLE_ARGS(HK_PARAMS(lugre_step_rot, p)), msg);
 }
 
 static hk_status set_step(void *inst, double h, hk_msg *msg) {
@@ -32,13 +36,7 @@ static hk_status set_step(void *inst, double h, hk_msg *msg) {
   return hk_coef_check(&m->ah, ah, "sigma_0 v_s h/F_s", msg);
 }
 
-static void outputs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *y) {
-  hk_lugre_step_y(inst, x, d, u, y);
-}
-
-static void derivs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *dx) {
-  hk_lugre_step_dx(inst, x, d, u, dx);
-}
+HK_MODEL_SHIMS(lugre_step)
 
 static void partials(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *fx,
                      hk_real *fu, hk_real *yx, hk_real *yu) {
@@ -69,14 +67,13 @@ static double xscale(const void *inst, int i) {
   return hk_bristle_zbase(&((const hk_lugre_step *)inst)->b);
 }
 
-#define HK_LUGRE_STEP_CLASS(NAME, X, U, Y, P)                                                          \
+#define HK_LUGRE_STEP_CLASS(NAME, INIT)                                                                \
   {                                                                                                  \
-    .name = NAME, .section = "§5.3.4-5.3.5 (F6), step-fitted bristle rate", .header = "friction/lugre_step.h", \
-    .cname = "lugre_step", .nx = 1, .nu = 1, .ny = 1, .np = 6, .nd = 0, .x = X, .u = U, .y = Y, .p = P,  \
-    .feedthrough = feed, .size = sizeof(hk_lugre_step), .init = init, .outputs = outputs,              \
-    .derivs = derivs, .partials = partials, .energy = energy, .xscale = xscale,                       \
+    HK_MODEL_BASE(NAME, lugre_step), HK_MODEL_FUNCS(lugre_step),                                     \
+    .section = "§5.3.4-5.3.5 (F6), step-fitted bristle rate", .header = "friction/lugre_step.h",     \
+    .feedthrough = feed, .init = INIT, .partials = partials, .energy = energy, .xscale = xscale,     \
     .set_step = set_step,                                                                            \
   }
 
-const hk_model_class hk_lugre_step_class = HK_LUGRE_STEP_CLASS("lugre_step", xs, us, ys, ps);
-const hk_model_class hk_lugre_step_rot_class = HK_LUGRE_STEP_CLASS("lugre_step_rot", xs_rot, us_rot, ys_rot, ps_rot);
+const hk_model_class hk_lugre_step_class = HK_LUGRE_STEP_CLASS(lugre_step, init);
+const hk_model_class hk_lugre_step_rot_class = HK_LUGRE_STEP_CLASS(lugre_step_rot, init_rot);

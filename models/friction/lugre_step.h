@@ -38,10 +38,21 @@ typedef struct hk_lugre_step {
   hk_real ah; /**< sigma_0 v_s h / F_s: lambda h per unit |v*| / g* */
 } hk_lugre_step;
 
+/* The variables, once (hk_model.h), the bristle lists of friction_util.h. */
 /** Translational class: v [m/s] in, F [N] out. */
-extern const hk_model_class hk_lugre_step_class;
+#define HK_LUGRE_STEP_X(X) HK_BRISTLE_X(X)
+#define HK_LUGRE_STEP_U(X) HK_BRISTLE_U(X)
+#define HK_LUGRE_STEP_Y(X) HK_BRISTLE_Y(X)
+#define HK_LUGRE_STEP_P(X) HK_BRISTLE_P(X)
+#define HK_LUGRE_STEP_D(X)
+HK_MODEL_DECLARE(lugre_step, HK_LUGRE_STEP);
 /** Rotational class: w [rad/s] in, T [N m] out. */
-extern const hk_model_class hk_lugre_step_rot_class;
+#define HK_LUGRE_STEP_ROT_X(X) HK_BRISTLE_ROT_X(X)
+#define HK_LUGRE_STEP_ROT_U(X) HK_BRISTLE_ROT_U(X)
+#define HK_LUGRE_STEP_ROT_Y(X) HK_BRISTLE_ROT_Y(X)
+#define HK_LUGRE_STEP_ROT_P(X) HK_BRISTLE_ROT_P(X)
+#define HK_LUGRE_STEP_ROT_D(X)
+HK_MODEL_DECLARE(lugre_step_rot, HK_LUGRE_STEP_ROT);
 
 /** phi(x) = (1 - e^{-x})/x for x >= 0 and its derivative in *dphi. */
 static inline hk_real hk_lugre_step_phi(hk_real x, hk_real *dphi) {

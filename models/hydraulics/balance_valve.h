@@ -36,8 +36,34 @@ typedef struct hk_balance_valve {
   hk_real ky;    /**< q_b in L/min */
 } hk_balance_valve;
 
-/** The class descriptor. */
-extern const hk_model_class hk_balance_valve_class;
+/* The variables, once (hk_model.h): inputs, outputs, parameters (SI).
+ * Nominal parameters [illustrative]: spring end A = 2 cm^2, pilot A_p = 0.5 cm^2 (R = 1/3), opening at
+ * p_0 = 200 bar (F_0 = 3000 N), fully open 10 bar above (K = 3e5 N/m, x_vmax = 0.5 mm), b = 20 mm,
+ * check path 1e-5 m^2, the seed's oil, 200 bar base. */
+#define HK_BALANCE_VALVE_X(X)
+#define HK_BALANCE_VALVE_U(X)                  \
+  X(p_1, "Pa", -1e4, 1e4, 150, HK_HYD_P_SCALE) \
+  X(p_2, "Pa", -1e4, 1e4, 0, HK_HYD_P_SCALE)   \
+  X(p_p, "Pa", -1e4, 1e4, 0, HK_HYD_P_SCALE)
+#define HK_BALANCE_VALVE_Y(X)                        \
+  X(q_1, "m^3/s", -32767, 32767, 0, HK_HYD_Q_SCALE)  \
+  X(x_v, "1", 0, 1, 0, 1)                            \
+  X(q_21, "m^3/s", -32767, 32767, 0, HK_HYD_Q_SCALE)
+#define HK_BALANCE_VALVE_P(X)            \
+  X(A, "m^2", 1e-8, 1, 2e-4)             \
+  X(A_p, "m^2", 0, 1, 5e-5)              \
+  X(F_0, "N", 0, 1e7, 3000)              \
+  X(K, "N/m", 1, 1e10, 3e5)              \
+  X(b, "m", 1e-5, 1, 0.02)               \
+  X(x_vmax, "m", 1e-6, 0.1, 5e-4)        \
+  X(A_c, "m^2", 1e-9, 1, 1e-5)           \
+  X(C_d, "1", 0.01, 1, HK_HYD_CD)        \
+  X(rho, "kg/m^3", 100, 2e4, HK_HYD_RHO) \
+  X(nu, "m^2/s", 1e-8, 1e-2, HK_HYD_NU)  \
+  X(Re_tr, "1", 1, 1e5, HK_HYD_RE_TR)    \
+  X(p_b, "Pa", 1e4, 1e9, 2e7)
+#define HK_BALANCE_VALVE_D(X)
+HK_MODEL_DECLARE(balance_valve, HK_BALANCE_VALVE);
 
 /** Spool opening (the static law, clamped to [0, 1]) and its unclamped argument, at u =
  *  (p_1, p_2, p_p) in bar. */

@@ -3,41 +3,20 @@
 
 #include "model_util.h"
 
-static const hk_var xs[] = {
-    HK_HACT_X_P("p", 0.5), /* base p_s (xscale) */
-    HK_HACT_X_VADD, /* base V p_s/beta (xscale) */
-};
-static const hk_var us[] = {
-    HK_HACT_U_Q("q_in"),
-    HK_HACT_U_Q("q_out"),
-};
-static const hk_var ys[] = {HK_HACT_Y_P("p", 50)};
-static const hk_var ps[] = {
-    {"V", "m3", 1e-9, 10, 1e-5, 1, HK_X_OTHER},
-    {"beta", "Pa", 1e6, 1e11, 7e8, 1, HK_X_OTHER}, /* the book's 7e8 (line 5660) */
-    HK_HACT_P_PS,
-    HK_HACT_P_FLOOR,
-    {"rho", "kg/m3", 100, 3e4, 870, 1, HK_X_OTHER},
-};
-static const char *const dn[] = {"clamps"};
+HK_MODEL_TABLES(chamber, HK_CHAMBER);
 
 static hk_status init(void *inst, const double *p, hk_msg *msg) {
   hk_chamber *c = inst;
-  if (hk_hact_check_floor(p[3], p[2], msg) != HK_OK) return HK_EINVAL;
-  c->V = p[0], c->beta = p[1], c->p_s = p[2], c->rho = p[4];
-  hk_status st = hk_coef_check(&c->kq, p[1] * HK_HACT_Q_BASE / (p[0] * p[2]), "beta q_B/(V p_s)", msg);
-  if (st == HK_OK) st = hk_coef_check(&c->yp, p[2] / HK_HACT_P_BASE, "p_s/P_B", msg);
-  if (st == HK_OK) st = hk_coef_check(&c->floor, p[3] / p[2], "p_floor/p_s", msg);
+  const hk_chamber_params *pp = HK_PARAMS(chamber, p);
+  if (hk_hact_check_floor(pp->p_floor, pp->p_s, msg) != HK_OK) return HK_EINVAL;
+  c->V = pp->V, c->beta = pp->beta, c->p_s = pp->p_s, c->rho = pp->rho;
+  hk_status st = hk_coef_check(&c->kq, pp->beta * HK_HACT_Q_BASE / (pp->V * pp->p_s), "beta q_B/(V p_s)", msg);
+  if (st == HK_OK) st = hk_coef_check(&c->yp, pp->p_s / HK_HACT_P_BASE, "p_s/P_B", msg);
+  if (st == HK_OK) st = hk_coef_check(&c->floor, pp->p_floor / pp->p_s, "p_floor/p_s", msg);
   return st;
 }
 
-static void outputs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *y) {
-  hk_chamber_y(inst, x, d, u, y);
-}
-
-static void derivs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *dx) {
-  hk_chamber_dx(inst, x, d, u, dx);
-}
+HK_MODEL_SHIMS(chamber)
 
 static void partials(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *fx,
                      hk_real *fu, hk_real *yx, hk_real *yu) {
@@ -72,17 +51,11 @@ double hk_chamber_mass_added(const hk_chamber *p, const hk_real *x) {
 }
 
 const hk_model_class hk_chamber_class = {
-    .name = "chamber",
+    HK_MODEL_BASE(chamber, chamber),
+    HK_MODEL_FUNCS(chamber),
     .section = "§4.3.1 (H8)",
     .header = "hydraulics/chamber.h",
-    .cname = "chamber",
-    .nx = 2, .nu = 2, .ny = 1, .np = 5, .nd = 1,
-    .x = xs, .u = us, .y = ys, .p = ps,
-    .d_names = dn,
-    .size = sizeof(hk_chamber),
     .init = init,
-    .outputs = outputs,
-    .derivs = derivs,
     .partials = partials,
     .update = update,
     .energy = energy,

@@ -35,8 +35,20 @@ typedef struct hk_chamber {
   double V, beta, p_s, rho; /* SI, for energy and diagnostics */
 } hk_chamber;
 
-/** The class descriptor. */
-extern const hk_model_class hk_chamber_class;
+/* The variables, once (hk_model.h): states, inputs, outputs, parameters (SI), discrete states. */
+#define HK_CHAMBER_X(X)                                 \
+  HK_HACT_X_P(X, p, 0.5) /* base p_s (xscale) */        \
+  HK_HACT_X_VADD(X)      /* base V p_s/beta (xscale) */
+#define HK_CHAMBER_U(X) HK_HACT_U_Q(X, q_in) HK_HACT_U_Q(X, q_out)
+#define HK_CHAMBER_Y(X) HK_HACT_Y_P(X, p, 50)
+#define HK_CHAMBER_P(X)                                          \
+  X(V, "m3", 1e-9, 10, 1e-5)                                     \
+  X(beta, "Pa", 1e6, 1e11, 7e8) /* the book's 7e8 (line 5660) */ \
+  HK_HACT_P_PS(X)                                                \
+  HK_HACT_P_FLOOR(X)                                             \
+  X(rho, "kg/m3", 100, 3e4, 870)
+#define HK_CHAMBER_D(X) X(clamps)
+HK_MODEL_DECLARE(chamber, HK_CHAMBER);
 
 /** Outputs, uniform signature (hilkit compose). */
 static inline void hk_chamber_y(const hk_chamber *p, const hk_real *x, const int32_t *d, const hk_real *u,

@@ -3,43 +3,19 @@
 
 #include "model_util.h"
 
-static const hk_var xs[] = {
-    HK_HACT_X_P("p1", 0.3), /* base p_s (xscale) */
-    HK_HACT_X_P("p2", 0.3),
-    {"x", "m", -0.6, 0.6, 0, 1, HK_X_POS}, /* base L (xscale) */
-    {"v", "m/s", -100, 100, 0, 1, HK_X_VEL},
-    HK_HACT_X_VADD, /* base V10 p_s/beta (xscale) */
-};
-static const hk_var us[] = {
-    HK_HACT_U_Q("q1"),
-    HK_HACT_U_Q("q2"),
-    {"F_L", "N", -3e4, 3e4, 0, 1, HK_X_OTHER},
-};
-static const hk_var ys[] = {
-    HK_HACT_Y_P("p1", 30),
-    HK_HACT_Y_P("p2", 30),
-    {"x", "m", -100, 100, 0, 1, HK_X_OTHER},
-    {"v", "m/s", -100, 100, 0, 1, HK_X_OTHER},
-    {"F", "N", -3e4, 3e4, 0, 1, HK_X_OTHER},
-};
-/* the two classes differ only in what A_r means for the areas */
-#define CYL_PARAMS                                                                                     \
-  {"A_p", "m2", 1e-6, 1, 2e-3, 1, HK_X_OTHER}, {"A_r", "m2", 0, 1, 1e-3, 1, HK_X_OTHER},               \
-      {"L", "m", 1e-3, 20, 0.2, 1, HK_X_OTHER}, {"V10", "m3", 1e-8, 10, 3e-4, 1, HK_X_OTHER},          \
-      {"V20", "m3", 1e-8, 10, 2e-4, 1, HK_X_OTHER}, HK_HACT_P_BETA,                                    \
-      {"C_im", "m3/(s Pa)", 0, 1e-6, 0, 1, HK_X_OTHER}, {"C_em", "m3/(s Pa)", 0, 1e-6, 0, 1, HK_X_OTHER}, \
-      {"m", "kg", 1e-3, 1e6, 10, 1, HK_X_OTHER}, {"B", "N s/m", 0, 1e7, 200, 1, HK_X_OTHER},           \
-      {"k_s", "N/m", 1, 1e12, 1e7, 1, HK_X_OTHER}, {"c_s", "N s/m2", 0, 1e12, 5e6, 1, HK_X_OTHER},     \
-      HK_HACT_P_PS, HK_HACT_P_FLOOR
-static const hk_var ps[] = {CYL_PARAMS};
-static const hk_var ps_sym[] = {CYL_PARAMS};
-static const char *const dn[] = {"clamps"};
+HK_MODEL_TABLES(cylinder, HK_CYLINDER);
+HK_MODEL_TABLES(cylinder_sym, HK_CYLINDER_SYM);
 
-static hk_status init_areas(hk_cylinder *c, const double *p, double A1, double A2, hk_msg *msg) {
-  double L = p[2], V10 = p[3], V20 = p[4], be = p[5], Ci = p[6], Ce = p[7], m = p[8], B = p[9], ks = p[10],
-         cs = p[11], ps_ = p[12];
-  if (!(p[1] < p[0])) {
-    hk_msgf(msg, "A_r = %g m^2 must be below A_p = %g m^2", p[1], p[0]);
+/* one init for both classes: cylinder_sym's list is cylinder's */
+HK_STATIC_ASSERT_(sizeof(hk_cylinder_sym_params) == sizeof(hk_cylinder_params) &&
+                      HK_IX(cylinder_sym, p, p_floor) == HK_IX(cylinder, p, p_floor),
+                  "cylinder_sym shares cylinder's parameter layout");
+
+static hk_status init_areas(hk_cylinder *c, const hk_cylinder_params *pp, double A1, double A2, hk_msg *msg) {
+  double L = pp->L, V10 = pp->V10, V20 = pp->V20, be = pp->beta, Ci = pp->C_im, Ce = pp->C_em, m = pp->m, B = pp->B,
+         ks = pp->k_s, cs = pp->c_s, ps_ = pp->p_s;
+  if (!(pp->A_r < pp->A_p)) {
+    hk_msgf(msg, "A_r = %g m^2 must be below A_p = %g m^2", pp->A_r, pp->A_p);
     return HK_EINVAL;
   }
   if (!(V10 > A1 * L / 2) || !(V20 > A2 * L / 2)) {
@@ -48,7 +24,7 @@ static hk_status init_areas(hk_cylinder *c, const double *p, double A1, double A
             V10, V20, A1 * L / 2, A2 * L / 2);
     return HK_EINVAL;
   }
-  if (hk_hact_check_floor(p[13], ps_, msg) != HK_OK) return HK_EINVAL;
+  if (hk_hact_check_floor(pp->p_floor, ps_, msg) != HK_OK) return HK_EINVAL;
   c->V10 = V10, c->V20 = V20, c->A1 = A1, c->A2 = A2, c->L = L, c->beta = be, c->p_s = ps_, c->m = m, c->k_s = ks;
   double kl = ks * L / m, cl = cs * L / m, ka = hk_dpow2_sqrt(kl), ca = cl > 0 ? hk_dpow2_sqrt(cl) : 1;
   hk_status st = hk_coef_check(&c->a1, be * HK_HACT_Q_BASE / (V10 * ps_), "beta q_B/(V10 p_s)", msg);
@@ -76,24 +52,22 @@ static hk_status init_areas(hk_cylinder *c, const double *p, double A1, double A
   if (st == HK_OK) st = hk_coef_check(&c->yf2, A2 * ps_, "A2 p_s", msg);
   if (st == HK_OK) st = hk_coef_check(&c->yp, ps_ / HK_HACT_P_BASE, "p_s/P_B", msg);
   if (st == HK_OK) st = hk_coef_check(&c->yl, L, "L", msg);
-  if (st == HK_OK) st = hk_coef_check(&c->floor, p[13] / ps_, "p_floor/p_s", msg);
+  if (st == HK_OK) st = hk_coef_check(&c->floor, pp->p_floor / ps_, "p_floor/p_s", msg);
   if (st == HK_OK) st = hk_coef_check(&c->r20, V20 / V10, "V20/V10", msg);
   return st;
 }
 
-static hk_status init(void *inst, const double *p, hk_msg *msg) { return init_areas(inst, p, p[0], p[0] - p[1], msg); }
+static hk_status init(void *inst, const double *p, hk_msg *msg) {
+  const hk_cylinder_params *pp = HK_PARAMS(cylinder, p);
+  return init_areas(inst, pp, pp->A_p, pp->A_p - pp->A_r, msg);
+}
 
 static hk_status init_sym(void *inst, const double *p, hk_msg *msg) {
-  return init_areas(inst, p, p[0] - p[1], p[0] - p[1], msg);
+  const hk_cylinder_params *pp = HK_PARAMS(cylinder, p); /* the same layout (asserted above) */
+  return init_areas(inst, pp, pp->A_p - pp->A_r, pp->A_p - pp->A_r, msg);
 }
 
-static void outputs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *y) {
-  hk_cylinder_y(inst, x, d, u, y);
-}
-
-static void derivs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *dx) {
-  hk_cylinder_dx(inst, x, d, u, dx);
-}
+HK_MODEL_SHIMS(cylinder)
 
 static void partials(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *fx,
                      hk_real *fu, hk_real *yx, hk_real *yu) {
@@ -158,17 +132,11 @@ static double xscale(const void *inst, int i) {
 }
 
 const hk_model_class hk_cylinder_class = {
-    .name = "cylinder",
+    HK_MODEL_BASE(cylinder, cylinder),
+    HK_MODEL_FUNCS(cylinder),
     .section = "§4.3.4 (H10)",
     .header = "hydraulics/cylinder.h",
-    .cname = "cylinder",
-    .nx = 5, .nu = 3, .ny = 5, .np = 14, .nd = 1,
-    .x = xs, .u = us, .y = ys, .p = ps,
-    .d_names = dn,
-    .size = sizeof(hk_cylinder),
     .init = init,
-    .outputs = outputs,
-    .derivs = derivs,
     .partials = partials,
     .update = update,
     .energy = energy,
@@ -176,17 +144,11 @@ const hk_model_class hk_cylinder_class = {
 };
 
 const hk_model_class hk_cylinder_sym_class = {
-    .name = "cylinder_sym",
+    HK_MODEL_BASE(cylinder_sym, cylinder),
+    HK_MODEL_FUNCS(cylinder),
     .section = "§4.3.4 (H10)",
     .header = "hydraulics/cylinder.h",
-    .cname = "cylinder",
-    .nx = 5, .nu = 3, .ny = 5, .np = 14, .nd = 1,
-    .x = xs, .u = us, .y = ys, .p = ps_sym,
-    .d_names = dn,
-    .size = sizeof(hk_cylinder),
     .init = init_sym,
-    .outputs = outputs,
-    .derivs = derivs,
     .partials = partials,
     .update = update,
     .energy = energy,

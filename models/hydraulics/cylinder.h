@@ -54,10 +54,50 @@ typedef struct hk_cylinder {
   double V10, V20, A1, A2, L, beta, p_s, m, k_s; /* SI, for energy and xscale */
 } hk_cylinder;
 
+/* The variables, once (hk_model.h): states, inputs, outputs, parameters (SI), discrete states. */
+#define HK_CYLINDER_X(X)                                     \
+  HK_HACT_X_P(X, p1, 0.3) /* base p_s (xscale) */            \
+  HK_HACT_X_P(X, p2, 0.3)                                    \
+  X(x, "m", -0.6, 0.6, 0, 1, HK_X_POS) /* base L (xscale) */ \
+  X(v, "m/s", -100, 100, 0, 1, HK_X_VEL)                     \
+  HK_HACT_X_VADD(X) /* base V10 p_s/beta (xscale) */
+#define HK_CYLINDER_U(X)       \
+  HK_HACT_U_Q(X, q1)           \
+  HK_HACT_U_Q(X, q2)           \
+  X(F_L, "N", -3e4, 3e4, 0, 1)
+#define HK_CYLINDER_Y(X)       \
+  HK_HACT_Y_P(X, p1, 30)       \
+  HK_HACT_Y_P(X, p2, 30)       \
+  X(x, "m", -100, 100, 0, 1)   \
+  X(v, "m/s", -100, 100, 0, 1) \
+  X(F, "N", -3e4, 3e4, 0, 1)
+#define HK_CYLINDER_P(X)           \
+  X(A_p, "m2", 1e-6, 1, 2e-3)      \
+  X(A_r, "m2", 0, 1, 1e-3)         \
+  X(L, "m", 1e-3, 20, 0.2)         \
+  X(V10, "m3", 1e-8, 10, 3e-4)     \
+  X(V20, "m3", 1e-8, 10, 2e-4)     \
+  HK_HACT_P_BETA(X)                \
+  X(C_im, "m3/(s Pa)", 0, 1e-6, 0) \
+  X(C_em, "m3/(s Pa)", 0, 1e-6, 0) \
+  X(m, "kg", 1e-3, 1e6, 10)        \
+  X(B, "N s/m", 0, 1e7, 200)       \
+  X(k_s, "N/m", 1, 1e12, 1e7)      \
+  X(c_s, "N s/m2", 0, 1e12, 5e6)   \
+  HK_HACT_P_PS(X)                  \
+  HK_HACT_P_FLOOR(X)
+#define HK_CYLINDER_D(X) X(clamps)
 /** The single-rod class (A1 = A_p, A2 = A_p - A_r). */
-extern const hk_model_class hk_cylinder_class;
+HK_MODEL_DECLARE(cylinder, HK_CYLINDER);
+
+/* the two classes differ only in what A_r means for the areas */
+#define HK_CYLINDER_SYM_X(X) HK_CYLINDER_X(X)
+#define HK_CYLINDER_SYM_U(X) HK_CYLINDER_U(X)
+#define HK_CYLINDER_SYM_Y(X) HK_CYLINDER_Y(X)
+#define HK_CYLINDER_SYM_P(X) HK_CYLINDER_P(X)
+#define HK_CYLINDER_SYM_D(X) HK_CYLINDER_D(X)
 /** The symmetric (double-rod) class (A1 = A2 = A_p - A_r). */
-extern const hk_model_class hk_cylinder_sym_class;
+HK_MODEL_DECLARE(cylinder_sym, HK_CYLINDER_SYM);
 
 /** Volume ratios V_i(x)/V_i0, kept at or above the minimum (inline helper). */
 static inline void hk_cylinder_vol(const hk_cylinder *p, hk_real xs, hk_real *v1, hk_real *v2) {

@@ -44,8 +44,38 @@ typedef struct hk_flow_control {
   double wbd;    /**< w_b in double (xscale) */
 } hk_flow_control;
 
-/** The class descriptor. */
-extern const hk_model_class hk_flow_control_class;
+/* The variables, once (hk_model.h): states, inputs, outputs, parameters (SI), discrete states.
+ * Nominal parameters [illustrative]: compensator A_c = 1 cm^2 set to 10 bar (F_c0 = 100 N),
+ * K_c = 2e4 N/m, m_c = 10 g (w_c = 1414 rad/s), C_3 = C_4 = 5e-10 m^3/(s Pa) (zeta_c = 1.41); main
+ * and compensator ports b = 20 mm over 0.5 mm; the seed's oil; 200 bar base. */
+#define HK_FLOW_CONTROL_X(X)                                                \
+  X(x_c, "1", -0.5, 1.5, 1, 1, HK_X_OTHER)                                  \
+  X(v_c, "1/s", -100, 100, 0, 1, HK_X_OTHER) /* per-unit of w_b (xscale) */
+#define HK_FLOW_CONTROL_U(X)                   \
+  X(x_v, "1", -1.5, 1.5, 0.5, 1)               \
+  X(p_1, "Pa", -1e4, 1e4, 100, HK_HYD_P_SCALE) \
+  X(p_2, "Pa", -1e4, 1e4, 0, HK_HYD_P_SCALE)
+#define HK_FLOW_CONTROL_Y(X)                      \
+  X(q, "m^3/s", -32767, 32767, 0, HK_HYD_Q_SCALE) \
+  X(p_c, "Pa", -1e4, 1e4, 0, HK_HYD_P_SCALE)
+#define HK_FLOW_CONTROL_P(X)               \
+  X(m_c, "kg", 1e-5, 10, 0.01)             \
+  X(K_c, "N/m", 0, 1e8, 2e4)               \
+  X(F_c0, "N", 1e-3, 1e6, 100)             \
+  X(A_c, "m^2", 1e-8, 0.1, 1e-4)           \
+  X(C_3, "m^3/(s Pa)", 1e-16, 1e-6, 5e-10) \
+  X(C_4, "m^3/(s Pa)", 1e-16, 1e-6, 5e-10) \
+  X(b, "m", 1e-5, 1, 0.02)                 \
+  X(x_vmax, "m", 1e-6, 0.1, 5e-4)          \
+  X(b_c, "m", 1e-5, 1, 0.02)               \
+  X(x_cmax, "m", 1e-6, 0.1, 5e-4)          \
+  X(C_d, "1", 0.01, 1, HK_HYD_CD)          \
+  X(rho, "kg/m^3", 100, 2e4, HK_HYD_RHO)   \
+  X(nu, "m^2/s", 1e-8, 1e-2, HK_HYD_NU)    \
+  X(Re_tr, "1", 1, 1e5, HK_HYD_RE_TR)      \
+  X(p_b, "Pa", 1e4, 1e9, 2e7)
+#define HK_FLOW_CONTROL_D(X) X(stop)
+HK_MODEL_DECLARE(flow_control, HK_FLOW_CONTROL);
 
 /** The split r = A_1^2/(A_1^2 + A_2^2) of the drop p_1 - p_2 onto the compensator port, for
  *  openings a_1 = g x_c and a_2 = x_v (both >= 0; r = 0 when both are closed), through the

@@ -23,18 +23,19 @@
 /** SI value of 1.0 per-unit of a flow port [m^3/s] (1 L/min). */
 #define HK_HACT_Q_BASE HK_HYD_Q_SCALE
 
-/** Metadata: a pressure state (per-unit p_s through xscale) with its nominal value. */
-#define HK_HACT_X_P(name, nom) {name, "Pa", -2, 20, nom, 1, HK_X_OTHER}
-/** Metadata: the clamp-added fluid state (base from xscale). */
-#define HK_HACT_X_VADD {"V_add", "m3", 0, 3e4, 0, 1, HK_X_OTHER}
-/** Metadata: a flow input port. */
-#define HK_HACT_U_Q(name) {name, "m^3/s", -32767, 32767, 0, HK_HACT_Q_BASE, HK_X_OTHER}
-/** Metadata: a pressure output port (nominal in bar). */
-#define HK_HACT_Y_P(name, nom) {name, "Pa", -1e4, 1e4, nom, HK_HACT_P_BASE, HK_X_OTHER}
-/** Metadata: the parameters every model here shares (bulk modulus, supply pressure, floor). */
-#define HK_HACT_P_BETA {"beta", "Pa", 1e6, 1e11, 1e9, 1, HK_X_OTHER}
-#define HK_HACT_P_PS {"p_s", "Pa", 1e5, 1e9, 1e7, 1, HK_X_OTHER}
-#define HK_HACT_P_FLOOR {"p_floor", "Pa", -1e8, 1e9, 0, 1, HK_X_OTHER}
+/* List entries (hk_model.h X-macro lists; X is the list's column macro), shared by the models here. */
+/** A pressure state (per-unit p_s through xscale) with its nominal value. */
+#define HK_HACT_X_P(X, name, nom) X(name, "Pa", -2, 20, nom, 1, HK_X_OTHER)
+/** The clamp-added fluid state (base from xscale). */
+#define HK_HACT_X_VADD(X) X(V_add, "m3", 0, 3e4, 0, 1, HK_X_OTHER)
+/** A flow input port. */
+#define HK_HACT_U_Q(X, name) X(name, "m^3/s", -32767, 32767, 0, HK_HACT_Q_BASE)
+/** A pressure output port (nominal in bar). */
+#define HK_HACT_Y_P(X, name, nom) X(name, "Pa", -1e4, 1e4, nom, HK_HACT_P_BASE)
+/** The parameters every model here shares (bulk modulus, supply pressure, floor). */
+#define HK_HACT_P_BETA(X) X(beta, "Pa", 1e6, 1e11, 1e9)
+#define HK_HACT_P_PS(X) X(p_s, "Pa", 1e5, 1e9, 1e7)
+#define HK_HACT_P_FLOOR(X) X(p_floor, "Pa", -1e8, 1e9, 0)
 
 /** Refuse a floor at or above the supply pressure (init). */
 static inline hk_status hk_hact_check_floor(double p_floor, double p_s, hk_msg *msg) {

@@ -9,37 +9,29 @@
 #define PB HK_HYD_LINE_PB
 #define QB HK_HYD_LINE_QB
 
-/* the chain z[1..2N+1] = q_0, p_1, q_1, ..., p_N, q_N for the largest N; a class's state table
- * starts at its first state (z[s0]) */
-#define HL_Q(i) {"q_" #i, "m^3/s", -1e4, 1e4, 0, QB, HK_X_OTHER}
-#define HL_P(i) {"p_" #i, "Pa", -1000, 5000, 0, PB, HK_X_OTHER}
-static const hk_var zs[] = {HL_Q(0), HL_P(1), HL_Q(1), HL_P(2), HL_Q(2), HL_P(3), HL_Q(3), HL_P(4),
-                            HL_Q(4), HL_P(5), HL_Q(5), HL_P(6), HL_Q(6), HL_P(7), HL_Q(7)};
+HK_MODEL_TABLES(hyd_line_imp, HK_HYD_LINE_IMP);
+HK_MODEL_TABLES(hyd_line_adm, HK_HYD_LINE_ADM);
+HK_MODEL_TABLES(hyd_line_hyb, HK_HYD_LINE_HYB);
 
-#define HL_SIG(n, pq) {n, pq ? "Pa" : "m^3/s", pq ? -1000 : -1e4, pq ? 5000 : 1e4, 0, pq ? PB : QB, HK_X_OTHER}
-static const hk_var u_imp[] = {HL_SIG("q_in", 0), HL_SIG("q_out", 0)};
-static const hk_var y_imp[] = {HL_SIG("p_in", 1), HL_SIG("p_out", 1)};
-static const hk_var u_adm[] = {HL_SIG("p_in", 1), HL_SIG("p_out", 1)};
-static const hk_var y_adm[] = {HL_SIG("q_in", 0), HL_SIG("q_out", 0)};
-static const hk_var u_hyb[] = {HL_SIG("p_in", 1), HL_SIG("q_out", 0)};
-static const hk_var y_hyb[] = {HL_SIG("q_in", 0), HL_SIG("p_out", 1)};
+/* the lists hold the state counts init_form gives each form */
+HK_STATIC_ASSERT_(HK_NV(hyd_line_imp, x) == 2 * N - 1 && HK_NV(hyd_line_adm, x) == 2 * N + 1 &&
+                      HK_NV(hyd_line_hyb, x) == 2 * N,
+                  "hyd_line state lists");
+/* one init for the three forms: their parameter lists are one list */
+HK_STATIC_ASSERT_(sizeof(hk_hyd_line_adm_params) == sizeof(hk_hyd_line_imp_params) &&
+                      sizeof(hk_hyd_line_hyb_params) == sizeof(hk_hyd_line_imp_params) &&
+                      HK_IX(hyd_line_adm, p, nu) == HK_IX(hyd_line_imp, p, nu) &&
+                      HK_IX(hyd_line_hyb, p, nu) == HK_IX(hyd_line_imp, p, nu),
+                  "hyd_line forms share one parameter layout");
 
-static const hk_var ps[] = {
-    {"L", "m", 1e-2, 1e5, 20.0, 1, HK_X_OTHER},
-    {"r_0", "m", 1e-4, 0.5, 6e-3, 1, HK_X_OTHER},
-    {"rho", "kg/m^3", 100, 2e4, 870.0, 1, HK_X_OTHER},
-    {"beta", "Pa", 1e6, 1e11, 870.0 * 1400.0 * 1400.0, 1, HK_X_OTHER},
-    {"nu", "m^2/s", 0, 1e-2, 8e-5, 1, HK_X_OTHER},
-};
-
-static hk_status init_form(hk_hyd_line *m, const double *p, int form, hk_msg *msg) {
+static hk_status init_form(hk_hyd_line *m, const hk_hyd_line_imp_params *pp, int form, hk_msg *msg) {
   static const double sections[] = {0, 1, 0.5}; /* L = (N + this) h */
   const double pi = 3.14159265358979323846;
   memset(m, 0, sizeof *m);
   m->form = form;
   m->s0 = form == HK_HYD_LINE_IMP ? 2 : 1;
   m->nx = form == HK_HYD_LINE_IMP ? 2 * N - 1 : form == HK_HYD_LINE_ADM ? 2 * N + 1 : 2 * N;
-  double len = p[0], r0 = p[1], rho = p[2], beta = p[3], nu = p[4];
+  double len = pp->L, r0 = pp->r_0, rho = pp->rho, beta = pp->beta, nu = pp->nu;
   double a = pi * r0 * r0, h = len / (N + sections[form]);
   m->h_si = h, m->vh_beta = a * h / beta, m->lq = rho * h / a;
   hk_status st = hk_scoef_set(&m->a_p, beta * QB / (a * h * PB), "a_p = beta q_b/(A h p_b) (beta, L, r_0)", msg);
@@ -48,17 +40,15 @@ static hk_status init_form(hk_hyd_line *m, const double *p, int form, hk_msg *ms
   return st;
 }
 
-static hk_status init_imp(void *inst, const double *p, hk_msg *msg) { return init_form(inst, p, HK_HYD_LINE_IMP, msg); }
-static hk_status init_adm(void *inst, const double *p, hk_msg *msg) { return init_form(inst, p, HK_HYD_LINE_ADM, msg); }
-static hk_status init_hyb(void *inst, const double *p, hk_msg *msg) { return init_form(inst, p, HK_HYD_LINE_HYB, msg); }
-
-static void outputs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *y) {
-  hk_hyd_line_y(inst, x, d, u, y);
-}
-
-static void derivs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *dx) {
-  hk_hyd_line_dx(inst, x, d, u, dx);
-}
+/* each form's init: p in the one layout of the three lists (asserted above) */
+#define HL_INIT(f, form)                                                \
+  static hk_status init_##f(void *inst, const double *p, hk_msg *msg) { \
+    return init_form(inst, HK_PARAMS(hyd_line_imp, p), form, msg);      \
+  }                                                                     \
+  HK_MODEL_SHIMS(hyd_line_##f)
+HL_INIT(imp, HK_HYD_LINE_IMP)
+HL_INIT(adm, HK_HYD_LINE_ADM)
+HL_INIT(hyb, HK_HYD_LINE_HYB)
 
 static void partials(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *fx,
                      hk_real *fu, hk_real *yx, hk_real *yu) {
@@ -93,22 +83,17 @@ static double energy(const void *inst, const hk_real *x, const int32_t *d) {
   return e;
 }
 
-#define HL_CLASS(f, form, nstates)                                                                    \
-  const hk_model_class hk_hyd_line_##f##_class = {                                                 \
-      .name = "hyd_line_" #f,                                                                       \
-      .section = "§4.6 (H14)",                                                                      \
-      .header = "hydraulics/hyd_line.h",                                                            \
-      .cname = "hyd_line_" #f,                                                                      \
-      .nx = (nstates), .nu = 2, .ny = 2, .np = 5, .nd = 0,                                          \
-      .x = zs + ((form) == HK_HYD_LINE_IMP ? 1 : 0), .u = u_##f, .y = y_##f, .p = ps,               \
-      .size = sizeof(hk_hyd_line),                                                                  \
-      .init = init_##f,                                                                             \
-      .outputs = outputs,                                                                           \
-      .derivs = derivs,                                                                             \
-      .partials = partials,                                                                         \
-      .energy = energy,                                                                             \
+#define HL_CLASS(f)                                \
+  const hk_model_class hk_hyd_line_##f##_class = { \
+      HK_MODEL_BASE(hyd_line_##f, hyd_line_##f),   \
+      HK_MODEL_FUNCS(hyd_line_##f),                \
+      .section = "§4.6 (H14)",                     \
+      .header = "hydraulics/hyd_line.h",           \
+      .init = init_##f,                            \
+      .partials = partials,                        \
+      .energy = energy,                            \
   }
 
-HL_CLASS(imp, HK_HYD_LINE_IMP, 2 * N - 1);
-HL_CLASS(adm, HK_HYD_LINE_ADM, 2 * N + 1);
-HL_CLASS(hyb, HK_HYD_LINE_HYB, 2 * N);
+HL_CLASS(imp);
+HL_CLASS(adm);
+HL_CLASS(hyb);

@@ -80,12 +80,77 @@ typedef hk_hyd_line hk_hyd_line_adm;
 /** Hybrid-form instance. */
 typedef hk_hyd_line hk_hyd_line_hyb;
 
+/* The variables, once (hk_model.h). States: list entries of the chain's flows q_i and pressures
+ * p_i; HK_HYD_LINE_IN<k>_ is p_1, q_1, ..., q_{k-1}, p_k, the chain inside a line of k volumes. */
+#define HK_HYD_LINE_XQ_(X, i) X(q_##i, "m^3/s", -1e4, 1e4, 0, HK_HYD_LINE_QB, HK_X_OTHER)
+#define HK_HYD_LINE_XP_(X, i) X(p_##i, "Pa", -1000, 5000, 0, HK_HYD_LINE_PB, HK_X_OTHER)
+#define HK_HYD_LINE_IN1_(X) HK_HYD_LINE_XP_(X, 1)
+#define HK_HYD_LINE_IN2_(X) HK_HYD_LINE_IN1_(X) HK_HYD_LINE_XQ_(X, 1) HK_HYD_LINE_XP_(X, 2)
+#define HK_HYD_LINE_IN3_(X) HK_HYD_LINE_IN2_(X) HK_HYD_LINE_XQ_(X, 2) HK_HYD_LINE_XP_(X, 3)
+#define HK_HYD_LINE_IN4_(X) HK_HYD_LINE_IN3_(X) HK_HYD_LINE_XQ_(X, 3) HK_HYD_LINE_XP_(X, 4)
+#define HK_HYD_LINE_IN5_(X) HK_HYD_LINE_IN4_(X) HK_HYD_LINE_XQ_(X, 4) HK_HYD_LINE_XP_(X, 5)
+#define HK_HYD_LINE_IN6_(X) HK_HYD_LINE_IN5_(X) HK_HYD_LINE_XQ_(X, 5) HK_HYD_LINE_XP_(X, 6)
+#define HK_HYD_LINE_IN7_(X) HK_HYD_LINE_IN6_(X) HK_HYD_LINE_XQ_(X, 6) HK_HYD_LINE_XP_(X, 7)
+/* the inside for N = HK_HYD_LINE_N, and q_N (the admittance form's last state) */
+#if HK_HYD_LINE_N == 1
+#define HK_HYD_LINE_IN_(X) HK_HYD_LINE_IN1_(X)
+#define HK_HYD_LINE_QN_(X) HK_HYD_LINE_XQ_(X, 1)
+#elif HK_HYD_LINE_N == 2
+#define HK_HYD_LINE_IN_(X) HK_HYD_LINE_IN2_(X)
+#define HK_HYD_LINE_QN_(X) HK_HYD_LINE_XQ_(X, 2)
+#elif HK_HYD_LINE_N == 3
+#define HK_HYD_LINE_IN_(X) HK_HYD_LINE_IN3_(X)
+#define HK_HYD_LINE_QN_(X) HK_HYD_LINE_XQ_(X, 3)
+#elif HK_HYD_LINE_N == 4
+#define HK_HYD_LINE_IN_(X) HK_HYD_LINE_IN4_(X)
+#define HK_HYD_LINE_QN_(X) HK_HYD_LINE_XQ_(X, 4)
+#elif HK_HYD_LINE_N == 5
+#define HK_HYD_LINE_IN_(X) HK_HYD_LINE_IN5_(X)
+#define HK_HYD_LINE_QN_(X) HK_HYD_LINE_XQ_(X, 5)
+#elif HK_HYD_LINE_N == 6
+#define HK_HYD_LINE_IN_(X) HK_HYD_LINE_IN6_(X)
+#define HK_HYD_LINE_QN_(X) HK_HYD_LINE_XQ_(X, 6)
+#else
+#define HK_HYD_LINE_IN_(X) HK_HYD_LINE_IN7_(X)
+#define HK_HYD_LINE_QN_(X) HK_HYD_LINE_XQ_(X, 7)
+#endif
+/* port signals: a flow or a pressure */
+#define HK_HYD_LINE_UQ_(X, n) X(n, "m^3/s", -1e4, 1e4, 0, HK_HYD_LINE_QB)
+#define HK_HYD_LINE_UP_(X, n) X(n, "Pa", -1000, 5000, 0, HK_HYD_LINE_PB)
+/* parameters (SI), the same for the three forms; nominal: the book's line (line 6663) */
+#define HK_HYD_LINE_P_(X)                           \
+  X(L, "m", 1e-2, 1e5, 20.0)                        \
+  X(r_0, "m", 1e-4, 0.5, 6e-3)                      \
+  X(rho, "kg/m^3", 100, 2e4, 870.0)                 \
+  X(beta, "Pa", 1e6, 1e11, 870.0 * 1400.0 * 1400.0) \
+  X(nu, "m^2/s", 0, 1e-2, 8e-5)
+
+/* Impedance form: flows in, end pressures out. */
+#define HK_HYD_LINE_IMP_X(X) HK_HYD_LINE_IN_(X)
+#define HK_HYD_LINE_IMP_U(X) HK_HYD_LINE_UQ_(X, q_in) HK_HYD_LINE_UQ_(X, q_out)
+#define HK_HYD_LINE_IMP_Y(X) HK_HYD_LINE_UP_(X, p_in) HK_HYD_LINE_UP_(X, p_out)
+#define HK_HYD_LINE_IMP_P(X) HK_HYD_LINE_P_(X)
+#define HK_HYD_LINE_IMP_D(X)
 /** Impedance form: flows in, end pressures out. */
-extern const hk_model_class hk_hyd_line_imp_class;
+HK_MODEL_DECLARE(hyd_line_imp, HK_HYD_LINE_IMP);
+
+/* Admittance form: end pressures in, end flows out. */
+#define HK_HYD_LINE_ADM_X(X) HK_HYD_LINE_XQ_(X, 0) HK_HYD_LINE_IN_(X) HK_HYD_LINE_QN_(X)
+#define HK_HYD_LINE_ADM_U(X) HK_HYD_LINE_UP_(X, p_in) HK_HYD_LINE_UP_(X, p_out)
+#define HK_HYD_LINE_ADM_Y(X) HK_HYD_LINE_UQ_(X, q_in) HK_HYD_LINE_UQ_(X, q_out)
+#define HK_HYD_LINE_ADM_P(X) HK_HYD_LINE_P_(X)
+#define HK_HYD_LINE_ADM_D(X)
 /** Admittance form: end pressures in, end flows out. */
-extern const hk_model_class hk_hyd_line_adm_class;
+HK_MODEL_DECLARE(hyd_line_adm, HK_HYD_LINE_ADM);
+
+/* Hybrid form: inlet pressure and outlet flow in; inlet flow and outlet pressure out. */
+#define HK_HYD_LINE_HYB_X(X) HK_HYD_LINE_XQ_(X, 0) HK_HYD_LINE_IN_(X)
+#define HK_HYD_LINE_HYB_U(X) HK_HYD_LINE_UP_(X, p_in) HK_HYD_LINE_UQ_(X, q_out)
+#define HK_HYD_LINE_HYB_Y(X) HK_HYD_LINE_UQ_(X, q_in) HK_HYD_LINE_UP_(X, p_out)
+#define HK_HYD_LINE_HYB_P(X) HK_HYD_LINE_P_(X)
+#define HK_HYD_LINE_HYB_D(X)
 /** Hybrid form: inlet pressure and outlet flow in; inlet flow and outlet pressure out. */
-extern const hk_model_class hk_hyd_line_hyb_class;
+HK_MODEL_DECLARE(hyd_line_hyb, HK_HYD_LINE_HYB);
 
 /** Outputs of any form: the first and last state (the line's free port variables). */
 static inline void hk_hyd_line_y(const hk_hyd_line *p, const hk_real *x, const int32_t *d, const hk_real *u,

@@ -3,43 +3,14 @@
 
 #include "model_util.h"
 
-static const hk_var xs[] = {
-    HK_HACT_X_P("p1", 0.5), /* base p_s (xscale) */
-    HK_HACT_X_P("p2", 0.5),
-    {"w", "rad/s", -3e4, 3e4, 0, 1, HK_X_VEL},
-    {"theta", "rad", -0.5, 0.5, 0, HK_TURN, HK_X_POS},
-    HK_HACT_X_VADD, /* base V1 p_s/beta (xscale) */
-};
-static const hk_var us[] = {
-    HK_HACT_U_Q("q1"),
-    HK_HACT_U_Q("q2"),
-    {"T_L", "N m", -3e4, 3e4, 0, 1, HK_X_OTHER},
-};
-static const hk_var ys[] = {
-    HK_HACT_Y_P("p1", 50),
-    HK_HACT_Y_P("p2", 50),
-    {"w", "rad/s", -3e4, 3e4, 0, 1, HK_X_OTHER},
-    {"theta", "rad", -0.5, 0.5, 0, HK_TURN, HK_X_OTHER},
-    {"T", "N m", -3e4, 3e4, 0, 1, HK_X_OTHER},
-};
-static const hk_var ps[] = {
-    {"D_m", "m3/rad", 1e-9, 1e-2, 1e-5, 1, HK_X_OTHER},
-    {"V1", "m3", 1e-8, 10, 1e-4, 1, HK_X_OTHER},
-    {"V2", "m3", 1e-8, 10, 1e-4, 1, HK_X_OTHER},
-    HK_HACT_P_BETA,
-    {"C_im", "m3/(s Pa)", 0, 1e-6, 4e-12, 1, HK_X_OTHER},
-    {"C_em", "m3/(s Pa)", 0, 1e-6, 0, 1, HK_X_OTHER},
-    {"J", "kg m2", 1e-7, 1e4, 0.0125, 1, HK_X_OTHER},
-    {"B", "N m s/rad", 0, 1e5, 0, 1, HK_X_OTHER},
-    HK_HACT_P_PS,
-    HK_HACT_P_FLOOR,
-};
-static const char *const dn[] = {"rev", "clamps"};
+HK_MODEL_TABLES(hyd_motor, HK_HYD_MOTOR);
 
 static hk_status init(void *inst, const double *p, hk_msg *msg) {
   hk_hyd_motor *m = inst;
-  double Dm = p[0], V1 = p[1], V2 = p[2], be = p[3], Ci = p[4], Ce = p[5], J = p[6], B = p[7], ps_ = p[8];
-  if (hk_hact_check_floor(p[9], ps_, msg) != HK_OK) return HK_EINVAL;
+  const hk_hyd_motor_params *pp = HK_PARAMS(hyd_motor, p);
+  double Dm = pp->D_m, V1 = pp->V1, V2 = pp->V2, be = pp->beta, Ci = pp->C_im, Ce = pp->C_em, J = pp->J, B = pp->B,
+         ps_ = pp->p_s;
+  if (hk_hact_check_floor(pp->p_floor, ps_, msg) != HK_OK) return HK_EINVAL;
   m->V1 = V1, m->V2 = V2, m->beta = be, m->p_s = ps_, m->J = J;
   hk_status st = hk_coef_check(&m->a1, be * HK_HACT_Q_BASE / (V1 * ps_), "beta q_B/(V1 p_s)", msg);
   if (st == HK_OK) st = hk_coef_check(&m->a2, be * HK_HACT_Q_BASE / (V2 * ps_), "beta q_B/(V2 p_s)", msg);
@@ -54,19 +25,13 @@ static hk_status init(void *inst, const double *p, hk_msg *msg) {
   if (st == HK_OK) st = hk_coef_check(&m->ij, 1 / J, "1/J", msg);
   if (st == HK_OK) st = hk_coef_check(&m->yt, Dm * ps_, "D_m p_s", msg);
   if (st == HK_OK) st = hk_coef_check(&m->yp, ps_ / HK_HACT_P_BASE, "p_s/P_B", msg);
-  if (st == HK_OK) st = hk_coef_check(&m->floor, p[9] / ps_, "p_floor/p_s", msg);
+  if (st == HK_OK) st = hk_coef_check(&m->floor, pp->p_floor / ps_, "p_floor/p_s", msg);
   if (st == HK_OK) st = hk_coef_check(&m->w2, V2 / V1, "V2/V1", msg);
   m->kth = HK_R(0.15915494309189535);
   return st;
 }
 
-static void outputs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *y) {
-  hk_hyd_motor_y(inst, x, d, u, y);
-}
-
-static void derivs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *dx) {
-  hk_hyd_motor_dx(inst, x, d, u, dx);
-}
+HK_MODEL_SHIMS(hyd_motor)
 
 static void partials(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *fx,
                      hk_real *fu, hk_real *yx, hk_real *yu) {
@@ -107,17 +72,11 @@ static double xscale(const void *inst, int i) {
 }
 
 const hk_model_class hk_hyd_motor_class = {
-    .name = "hyd_motor",
+    HK_MODEL_BASE(hyd_motor, hyd_motor),
+    HK_MODEL_FUNCS(hyd_motor),
     .section = "§4.3.2 (H9)",
     .header = "hydraulics/hyd_motor.h",
-    .cname = "hyd_motor",
-    .nx = 5, .nu = 3, .ny = 5, .np = 10, .nd = 2,
-    .x = xs, .u = us, .y = ys, .p = ps,
-    .d_names = dn,
-    .size = sizeof(hk_hyd_motor),
     .init = init,
-    .outputs = outputs,
-    .derivs = derivs,
     .partials = partials,
     .update = update,
     .energy = energy,

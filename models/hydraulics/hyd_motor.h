@@ -43,8 +43,36 @@ typedef struct hk_hyd_motor {
   double V1, V2, beta, p_s, J; /* SI, for energy and xscale */
 } hk_hyd_motor;
 
-/** The class descriptor. */
-extern const hk_model_class hk_hyd_motor_class;
+/* The variables, once (hk_model.h): states, inputs, outputs, parameters (SI), discrete states. */
+#define HK_HYD_MOTOR_X(X)                           \
+  HK_HACT_X_P(X, p1, 0.5) /* base p_s (xscale) */   \
+  HK_HACT_X_P(X, p2, 0.5)                           \
+  X(w, "rad/s", -3e4, 3e4, 0, 1, HK_X_VEL)          \
+  X(theta, "rad", -0.5, 0.5, 0, HK_TURN, HK_X_POS)  \
+  HK_HACT_X_VADD(X) /* base V1 p_s/beta (xscale) */
+#define HK_HYD_MOTOR_U(X)        \
+  HK_HACT_U_Q(X, q1)             \
+  HK_HACT_U_Q(X, q2)             \
+  X(T_L, "N m", -3e4, 3e4, 0, 1)
+#define HK_HYD_MOTOR_Y(X)                \
+  HK_HACT_Y_P(X, p1, 50)                 \
+  HK_HACT_Y_P(X, p2, 50)                 \
+  X(w, "rad/s", -3e4, 3e4, 0, 1)         \
+  X(theta, "rad", -0.5, 0.5, 0, HK_TURN) \
+  X(T, "N m", -3e4, 3e4, 0, 1)
+#define HK_HYD_MOTOR_P(X)              \
+  X(D_m, "m3/rad", 1e-9, 1e-2, 1e-5)   \
+  X(V1, "m3", 1e-8, 10, 1e-4)          \
+  X(V2, "m3", 1e-8, 10, 1e-4)          \
+  HK_HACT_P_BETA(X)                    \
+  X(C_im, "m3/(s Pa)", 0, 1e-6, 4e-12) \
+  X(C_em, "m3/(s Pa)", 0, 1e-6, 0)     \
+  X(J, "kg m2", 1e-7, 1e4, 0.0125)     \
+  X(B, "N m s/rad", 0, 1e5, 0)         \
+  HK_HACT_P_PS(X)                      \
+  HK_HACT_P_FLOOR(X)
+#define HK_HYD_MOTOR_D(X) X(rev) X(clamps)
+HK_MODEL_DECLARE(hyd_motor, HK_HYD_MOTOR);
 
 /** Outputs, uniform signature (hilkit compose). */
 static inline void hk_hyd_motor_y(const hk_hyd_motor *p, const hk_real *x, const int32_t *d, const hk_real *u,

@@ -1,39 +1,28 @@
 /* orifice.c - seed §4.2.2-4.2.3 (H1, H2). */
 #include "hydraulics/orifice.h"
 
-static const hk_var us[] = {
-    {"p_1", "Pa", -1e4, 1e4, 0, HK_HYD_P_SCALE, HK_X_OTHER},
-    {"p_2", "Pa", -1e4, 1e4, 0, HK_HYD_P_SCALE, HK_X_OTHER},
-};
-static const hk_var ys[] = {
-    {"q", "m^3/s", -32767, 32767, 0, HK_HYD_Q_SCALE, HK_X_OTHER},
-};
-/* nominal: the catalogue's A = 1e-5 m^2 with the seed's oil (line 5425), 200 bar supply */
-static const hk_var ps[] = {
-    {"A", "m^2", 1e-12, 1, 1e-5, 1, HK_X_OTHER},
-    {"C_d", "1", 0.01, 1, HK_HYD_CD, 1, HK_X_OTHER},
-    {"rho", "kg/m^3", 100, 2e4, HK_HYD_RHO, 1, HK_X_OTHER},
-    {"nu", "m^2/s", 1e-8, 1e-2, HK_HYD_NU, 1, HK_X_OTHER},
-    {"Re_tr", "1", 1, 1e5, HK_HYD_RE_TR, 1, HK_X_OTHER},
-    {"p_b", "Pa", 1e4, 1e9, 2e7, 1, HK_X_OTHER},
-};
+HK_MODEL_TABLES(orifice, HK_ORIFICE);
+HK_MODEL_TABLES(orifice_turb, HK_ORIFICE_TURB);
+
 static const uint32_t ft[] = {3};
+
+/* one init for both classes: H1's list is H2's */
+HK_STATIC_ASSERT_(sizeof(hk_orifice_turb_params) == sizeof(hk_orifice_params) &&
+                      HK_IX(orifice_turb, p, p_b) == HK_IX(orifice, p, p_b),
+                  "orifice_turb shares orifice's parameter layout");
 
 static hk_status init(void *inst, const double *p, hk_msg *msg) {
   hk_orifice *m = inst;
-  hk_status st = hk_hyd_orif_init(&m->o, p[0], p[5], p[4], p[2], p[3], p[1], msg);
-  if (st == HK_OK) st = hk_coef_check(&m->pb, p[5] / HK_HYD_P_SCALE, "p_b [bar]", msg);
-  if (st == HK_OK) st = hk_coef_check(&m->ky, hk_hyd_qb(p[1], p[0], p[5], p[2]) / HK_HYD_Q_SCALE, "q_b [L/min]", msg);
+  const hk_orifice_params *pp = HK_PARAMS(orifice, p);
+  hk_status st = hk_hyd_orif_init(&m->o, pp->A, pp->p_b, pp->Re_tr, pp->rho, pp->nu, pp->C_d, msg);
+  if (st == HK_OK) st = hk_coef_check(&m->pb, pp->p_b / HK_HYD_P_SCALE, "p_b [bar]", msg);
+  if (st == HK_OK)
+    st = hk_coef_check(&m->ky, hk_hyd_qb(pp->C_d, pp->A, pp->p_b, pp->rho) / HK_HYD_Q_SCALE, "q_b [L/min]", msg);
   return st;
 }
 
-static void outputs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *y) {
-  hk_orifice_y(inst, x, d, u, y);
-}
-
-static void outputs_turb(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *y) {
-  hk_orifice_turb_y(inst, x, d, u, y);
-}
+HK_MODEL_Y_SHIM(orifice)
+HK_MODEL_Y_SHIM(orifice_turb)
 
 static void partials(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *fx,
                      hk_real *fu, hk_real *yx, hk_real *yu) {
@@ -46,28 +35,20 @@ static void partials(const void *inst, const hk_real *x, const int32_t *d, const
 }
 
 const hk_model_class hk_orifice_class = {
-    .name = "orifice",
+    HK_MODEL_BASE(orifice, orifice),
     .section = "§4.2.3 (H2)",
     .header = "hydraulics/orifice.h",
-    .cname = "orifice",
-    .nx = 0, .nu = 2, .ny = 1, .np = 6, .nd = 0,
-    .u = us, .y = ys, .p = ps,
     .feedthrough = ft,
-    .size = sizeof(hk_orifice),
     .init = init,
-    .outputs = outputs,
+    .outputs = hk_orifice_outputs_,
     .partials = partials,
 };
 
 const hk_model_class hk_orifice_turb_class = {
-    .name = "orifice_turb",
+    HK_MODEL_BASE(orifice_turb, orifice_turb),
     .section = "§4.2.2 (H1)",
     .header = "hydraulics/orifice.h",
-    .cname = "orifice_turb",
-    .nx = 0, .nu = 2, .ny = 1, .np = 6, .nd = 0,
-    .u = us, .y = ys, .p = ps,
     .feedthrough = ft,
-    .size = sizeof(hk_orifice),
     .init = init,
-    .outputs = outputs_turb,
+    .outputs = hk_orifice_turb_outputs_,
 };

@@ -31,10 +31,35 @@ typedef struct hk_orifice {
   hk_real ky;    /**< q_b in L/min: q [port] = ky q* */
 } hk_orifice;
 
+/** Instance type of the turbulent orifice (the same layout). */
+typedef hk_orifice hk_orifice_turb;
+
+/* The variables, once (hk_model.h): inputs, outputs, parameters (SI).
+ * Nominal parameters: the catalogue's A = 1e-5 m^2 with the seed's oil (line 5425), 200 bar supply. */
+#define HK_ORIFICE_X(X)
+#define HK_ORIFICE_U(X)                      \
+  X(p_1, "Pa", -1e4, 1e4, 0, HK_HYD_P_SCALE) \
+  X(p_2, "Pa", -1e4, 1e4, 0, HK_HYD_P_SCALE)
+#define HK_ORIFICE_Y(X) X(q, "m^3/s", -32767, 32767, 0, HK_HYD_Q_SCALE)
+#define HK_ORIFICE_P(X)                  \
+  X(A, "m^2", 1e-12, 1, 1e-5)            \
+  X(C_d, "1", 0.01, 1, HK_HYD_CD)        \
+  X(rho, "kg/m^3", 100, 2e4, HK_HYD_RHO) \
+  X(nu, "m^2/s", 1e-8, 1e-2, HK_HYD_NU)  \
+  X(Re_tr, "1", 1, 1e5, HK_HYD_RE_TR)    \
+  X(p_b, "Pa", 1e4, 1e9, 2e7)
+#define HK_ORIFICE_D(X)
 /** The regularised orifice H2 (4.13). */
-extern const hk_model_class hk_orifice_class;
+HK_MODEL_DECLARE(orifice, HK_ORIFICE);
+
+/* H1 has H2's variables (nu, Re_tr unused). */
+#define HK_ORIFICE_TURB_X(X) HK_ORIFICE_X(X)
+#define HK_ORIFICE_TURB_U(X) HK_ORIFICE_U(X)
+#define HK_ORIFICE_TURB_Y(X) HK_ORIFICE_Y(X)
+#define HK_ORIFICE_TURB_P(X) HK_ORIFICE_P(X)
+#define HK_ORIFICE_TURB_D(X) HK_ORIFICE_D(X)
 /** The turbulent orifice H1 (4.1), odd in dp; same parameters (nu, Re_tr unused). */
-extern const hk_model_class hk_orifice_turb_class;
+HK_MODEL_DECLARE(orifice_turb, HK_ORIFICE_TURB);
 
 /** Outputs (q) of H2, uniform signature (hilkit compose); u = (p_1, p_2). */
 static inline void hk_orifice_y(const hk_orifice *p, const hk_real *x, const int32_t *d, const hk_real *u,

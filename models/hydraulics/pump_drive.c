@@ -3,66 +3,31 @@
 
 #include "model_util.h"
 
-static const hk_var xs[] = {
-    HK_HACT_X_P("p1", 0), /* base p_s (xscale) */
-    {"w_p", "rad/s", -3e4, 3e4, 0, 1, HK_X_OTHER},
-    {"w_m", "rad/s", -3e4, 3e4, 0, 1, HK_X_VEL},
-    {"theta_m", "rad", -0.5, 0.5, 0, HK_TURN, HK_X_POS},
-    HK_HACT_X_VADD, /* base V1 p_s/beta (xscale) */
-};
-static const hk_var us[] = {
-    {"T_em", "N m", -3e4, 3e4, 0, 1, HK_X_OTHER},
-    {"e_p", "1", -1, 1, 0, 1, HK_X_OTHER},
-    {"T_L", "N m", -3e4, 3e4, 0, 1, HK_X_OTHER},
-};
-static const hk_var ys[] = {
-    HK_HACT_Y_P("p1", 0),
-    {"w_p", "rad/s", -3e4, 3e4, 0, 1, HK_X_OTHER},
-    {"w_m", "rad/s", -3e4, 3e4, 0, 1, HK_X_OTHER},
-    {"theta_m", "rad", -0.5, 0.5, 0, HK_TURN, HK_X_OTHER},
-};
-static const hk_var ps[] = {
-    {"D_pmax", "m3/rad", 1e-9, 1e-2, 1e-5, 1, HK_X_OTHER},
-    {"D_m", "m3/rad", 1e-9, 1e-2, 1e-5, 1, HK_X_OTHER},
-    {"V1", "m3", 1e-8, 10, 1e-4, 1, HK_X_OTHER},
-    HK_HACT_P_BETA,
-    {"C_1", "m3/(s Pa)", 0, 1e-6, 6.32455532e-12, 1, HK_X_OTHER},
-    {"J_p", "kg m2", 1e-7, 1e4, 0.05, 1, HK_X_OTHER},
-    {"J_m", "kg m2", 1e-7, 1e4, 0.01, 1, HK_X_OTHER},
-    {"B_p", "N m s/rad", 0, 1e5, 0.01, 1, HK_X_OTHER},
-    {"B_m", "N m s/rad", 0, 1e5, 0.002, 1, HK_X_OTHER},
-    HK_HACT_P_PS,
-    HK_HACT_P_FLOOR,
-};
-static const char *const dn[] = {"rev", "clamps"};
+HK_MODEL_TABLES(pump_drive, HK_PUMP_DRIVE);
 
 static hk_status init(void *inst, const double *p, hk_msg *msg) {
   hk_pump_drive *m = inst;
-  double Dp = p[0], Dm = p[1], V1 = p[2], be = p[3], C1 = p[4], Jp = p[5], Jm = p[6], ps_ = p[9];
-  if (hk_hact_check_floor(p[10], ps_, msg) != HK_OK) return HK_EINVAL;
+  const hk_pump_drive_params *pp = HK_PARAMS(pump_drive, p);
+  double Dp = pp->D_pmax, Dm = pp->D_m, V1 = pp->V1, be = pp->beta, C1 = pp->C_1, Jp = pp->J_p, Jm = pp->J_m,
+         ps_ = pp->p_s;
+  if (hk_hact_check_floor(pp->p_floor, ps_, msg) != HK_OK) return HK_EINVAL;
   m->V1 = V1, m->beta = be, m->p_s = ps_, m->Jp = Jp, m->Jm = Jm;
   hk_status st = hk_coef_check(&m->dpx, be * Dp / (V1 * ps_), "beta D_pmax/(V1 p_s)", msg);
   if (st == HK_OK) st = hk_coef_check(&m->dm, be * Dm / (V1 * ps_), "beta D_m/(V1 p_s)", msg);
   if (st == HK_OK) st = hk_coef_check(&m->c1, be * C1 / V1, "beta C_1/V1", msg);
   if (st == HK_OK) st = hk_coef_check(&m->tp, Dp * ps_ / Jp, "D_pmax p_s/J_p", msg);
-  if (st == HK_OK) st = hk_coef_check(&m->bp, p[7] / Jp, "B_p/J_p", msg);
+  if (st == HK_OK) st = hk_coef_check(&m->bp, pp->B_p / Jp, "B_p/J_p", msg);
   if (st == HK_OK) st = hk_coef_check(&m->ijp, 1 / Jp, "1/J_p", msg);
   if (st == HK_OK) st = hk_coef_check(&m->tm, Dm * ps_ / Jm, "D_m p_s/J_m", msg);
-  if (st == HK_OK) st = hk_coef_check(&m->bm, p[8] / Jm, "B_m/J_m", msg);
+  if (st == HK_OK) st = hk_coef_check(&m->bm, pp->B_m / Jm, "B_m/J_m", msg);
   if (st == HK_OK) st = hk_coef_check(&m->ijm, 1 / Jm, "1/J_m", msg);
   if (st == HK_OK) st = hk_coef_check(&m->yp, ps_ / HK_HACT_P_BASE, "p_s/P_B", msg);
-  if (st == HK_OK) st = hk_coef_check(&m->floor, p[10] / ps_, "p_floor/p_s", msg);
+  if (st == HK_OK) st = hk_coef_check(&m->floor, pp->p_floor / ps_, "p_floor/p_s", msg);
   m->kth = HK_R(0.15915494309189535);
   return st;
 }
 
-static void outputs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *y) {
-  hk_pump_drive_y(inst, x, d, u, y);
-}
-
-static void derivs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *dx) {
-  hk_pump_drive_dx(inst, x, d, u, dx);
-}
+HK_MODEL_SHIMS(pump_drive)
 
 static void partials(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *fx,
                      hk_real *fu, hk_real *yx, hk_real *yu) {
@@ -105,17 +70,11 @@ static double xscale(const void *inst, int i) {
 }
 
 const hk_model_class hk_pump_drive_class = {
-    .name = "pump_drive",
+    HK_MODEL_BASE(pump_drive, pump_drive),
+    HK_MODEL_FUNCS(pump_drive),
     .section = "§4.4.5, §4.7.2 (H12)",
     .header = "hydraulics/pump_drive.h",
-    .cname = "pump_drive",
-    .nx = 5, .nu = 3, .ny = 4, .np = 11, .nd = 2,
-    .x = xs, .u = us, .y = ys, .p = ps,
-    .d_names = dn,
-    .size = sizeof(hk_pump_drive),
     .init = init,
-    .outputs = outputs,
-    .derivs = derivs,
     .partials = partials,
     .update = update,
     .energy = energy,

@@ -37,8 +37,36 @@ typedef struct hk_pump_drive {
   double V1, beta, p_s, Jp, Jm; /* SI, for energy and xscale */
 } hk_pump_drive;
 
-/** The class descriptor. */
-extern const hk_model_class hk_pump_drive_class;
+/* The variables, once (hk_model.h): states, inputs, outputs, parameters (SI), discrete states. */
+#define HK_PUMP_DRIVE_X(X)                           \
+  HK_HACT_X_P(X, p1, 0) /* base p_s (xscale) */      \
+  X(w_p, "rad/s", -3e4, 3e4, 0, 1, HK_X_OTHER)       \
+  X(w_m, "rad/s", -3e4, 3e4, 0, 1, HK_X_VEL)         \
+  X(theta_m, "rad", -0.5, 0.5, 0, HK_TURN, HK_X_POS) \
+  HK_HACT_X_VADD(X) /* base V1 p_s/beta (xscale) */
+#define HK_PUMP_DRIVE_U(X)        \
+  X(T_em, "N m", -3e4, 3e4, 0, 1) \
+  X(e_p, "1", -1, 1, 0, 1)        \
+  X(T_L, "N m", -3e4, 3e4, 0, 1)
+#define HK_PUMP_DRIVE_Y(X)                 \
+  HK_HACT_Y_P(X, p1, 0)                    \
+  X(w_p, "rad/s", -3e4, 3e4, 0, 1)         \
+  X(w_m, "rad/s", -3e4, 3e4, 0, 1)         \
+  X(theta_m, "rad", -0.5, 0.5, 0, HK_TURN)
+#define HK_PUMP_DRIVE_P(X)                     \
+  X(D_pmax, "m3/rad", 1e-9, 1e-2, 1e-5)        \
+  X(D_m, "m3/rad", 1e-9, 1e-2, 1e-5)           \
+  X(V1, "m3", 1e-8, 10, 1e-4)                  \
+  HK_HACT_P_BETA(X)                            \
+  X(C_1, "m3/(s Pa)", 0, 1e-6, 6.32455532e-12) \
+  X(J_p, "kg m2", 1e-7, 1e4, 0.05)             \
+  X(J_m, "kg m2", 1e-7, 1e4, 0.01)             \
+  X(B_p, "N m s/rad", 0, 1e5, 0.01)            \
+  X(B_m, "N m s/rad", 0, 1e5, 0.002)           \
+  HK_HACT_P_PS(X)                              \
+  HK_HACT_P_FLOOR(X)
+#define HK_PUMP_DRIVE_D(X) X(rev) X(clamps)
+HK_MODEL_DECLARE(pump_drive, HK_PUMP_DRIVE);
 
 /** Outputs, uniform signature (hilkit compose). */
 static inline void hk_pump_drive_y(const hk_pump_drive *p, const hk_real *x, const int32_t *d, const hk_real *u,

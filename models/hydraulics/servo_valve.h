@@ -35,8 +35,21 @@ typedef struct hk_servo_valve {
   double wnd;   /**< w_n in double (xscale) */
 } hk_servo_valve;
 
-/** The class descriptor. */
-extern const hk_model_class hk_servo_valve_class;
+/* The variables, once (hk_model.h): states, inputs, outputs, parameters (SI), discrete states.
+ * Nominal parameters [illustrative]: a proportional valve with a 100 Hz -90 deg frequency, zeta = 0.7,
+ * a full stroke in 10 ms at the slew limit, stops at full opening. */
+#define HK_SERVO_VALVE_X(X)                                                 \
+  X(x_v, "1", -2, 2, 0, 1, HK_X_OTHER)                                      \
+  X(v_v, "1/s", -100, 100, 0, 1, HK_X_OTHER) /* per-unit of w_n (xscale) */
+#define HK_SERVO_VALVE_U(X) X(u, "1", -2, 2, 0, 1)
+#define HK_SERVO_VALVE_Y(X) X(x_v, "1", -2, 2, 0, 1)
+#define HK_SERVO_VALVE_P(X)                  \
+  X(w_n, "rad/s", 1, 1e5, 628.3185307179586) \
+  X(zeta, "1", 0.05, 5, 0.7)                 \
+  X(v_max, "1/s", 1e-3, 1e7, 100)            \
+  X(x_lim, "1", 0.01, 2, 1)
+#define HK_SERVO_VALVE_D(X) X(stop)
+HK_MODEL_DECLARE(servo_valve, HK_SERVO_VALVE);
 
 /** Outputs (x_v), uniform signature (hilkit compose). */
 static inline void hk_servo_valve_y(const hk_servo_valve *p, const hk_real *x, const int32_t *d, const hk_real *u,

@@ -1,52 +1,27 @@
 /* valve4.c - seed §4.2.4-4.2.7 (H3, H4, H5). */
 #include "hydraulics/valve4.h"
 
-static const hk_var us[] = {
-    {"x_v", "1", -1.5, 1.5, 0, 1, HK_X_OTHER},
-    {"p_s", "Pa", -1e4, 1e4, 200, HK_HYD_P_SCALE, HK_X_OTHER},
-    {"p_r", "Pa", -1e4, 1e4, 0, HK_HYD_P_SCALE, HK_X_OTHER},
-    {"p_1", "Pa", -1e4, 1e4, 100, HK_HYD_P_SCALE, HK_X_OTHER},
-    {"p_2", "Pa", -1e4, 1e4, 100, HK_HYD_P_SCALE, HK_X_OTHER},
-};
-static const hk_var ys[] = {
-    {"q_1", "m^3/s", -32767, 32767, 0, HK_HYD_Q_SCALE, HK_X_OTHER},
-    {"q_2", "m^3/s", -32767, 32767, 0, HK_HYD_Q_SCALE, HK_X_OTHER},
-    {"q_s", "m^3/s", -32767, 32767, 0, HK_HYD_Q_SCALE, HK_X_OTHER},
-    {"q_r", "m^3/s", -32767, 32767, 0, HK_HYD_Q_SCALE, HK_X_OTHER},
-};
-/* nominal [illustrative]: a proportional valve, b = 20 mm, x_vmax = 0.5 mm (A_m = 1e-5 m^2, the
- * catalogue's example), critical centre, the seed's oil, 200 bar: q_b = 53.7 L/min */
-static const hk_var ps[] = {
-    {"b", "m", 1e-5, 1, 0.02, 1, HK_X_OTHER},
-    {"x_vmax", "m", 1e-6, 0.1, 5e-4, 1, HK_X_OTHER},
-    {"U", "m", 0, 0.1, 0, 1, HK_X_OTHER},
-    {"C_d", "1", 0.01, 1, HK_HYD_CD, 1, HK_X_OTHER},
-    {"rho", "kg/m^3", 100, 2e4, HK_HYD_RHO, 1, HK_X_OTHER},
-    {"nu", "m^2/s", 1e-8, 1e-2, HK_HYD_NU, 1, HK_X_OTHER},
-    {"Re_tr", "1", 1, 1e5, HK_HYD_RE_TR, 1, HK_X_OTHER},
-    {"p_b", "Pa", 1e4, 1e9, 2e7, 1, HK_X_OTHER},
-    {"C_lk", "m^3/(s Pa)", 0, 1e-6, 0, 1, HK_X_OTHER},
-};
+HK_MODEL_TABLES(valve4, HK_VALVE4);
+
 static const uint32_t ft[] = {31, 31, 31, 31};
 
 static hk_status init(void *inst, const double *p, hk_msg *msg) {
   hk_valve4 *m = inst;
-  double am = p[0] * p[1], qb = hk_hyd_qb(p[3], am, p[7], p[4]);
-  if (p[2] > p[1]) {
-    hk_msgf(msg, "U = %g m exceeds x_vmax = %g m: the valve could not close a port", p[2], p[1]);
+  const hk_valve4_params *pp = HK_PARAMS(valve4, p);
+  double am = pp->b * pp->x_vmax, qb = hk_hyd_qb(pp->C_d, am, pp->p_b, pp->rho);
+  if (pp->U > pp->x_vmax) {
+    hk_msgf(msg, "U = %g m exceeds x_vmax = %g m: the valve could not close a port", pp->U, pp->x_vmax);
     return HK_EINVAL;
   }
-  hk_status st = hk_hyd_orif_init(&m->o, am, p[7], p[6], p[4], p[5], p[3], msg);
-  if (st == HK_OK) st = hk_coef_check(&m->u, p[2] / p[1], "U/x_vmax", msg);
-  if (st == HK_OK) st = hk_coef_check(&m->kl, p[8] * p[7] / qb, "C_lk p_b/q_b", msg);
-  if (st == HK_OK) st = hk_coef_check(&m->pb, p[7] / HK_HYD_P_SCALE, "p_b [bar]", msg);
+  hk_status st = hk_hyd_orif_init(&m->o, am, pp->p_b, pp->Re_tr, pp->rho, pp->nu, pp->C_d, msg);
+  if (st == HK_OK) st = hk_coef_check(&m->u, pp->U / pp->x_vmax, "U/x_vmax", msg);
+  if (st == HK_OK) st = hk_coef_check(&m->kl, pp->C_lk * pp->p_b / qb, "C_lk p_b/q_b", msg);
+  if (st == HK_OK) st = hk_coef_check(&m->pb, pp->p_b / HK_HYD_P_SCALE, "p_b [bar]", msg);
   if (st == HK_OK) st = hk_coef_check(&m->ky, qb / HK_HYD_Q_SCALE, "q_b [L/min]", msg);
   return st;
 }
 
-static void outputs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *y) {
-  hk_valve4_y(inst, x, d, u, y);
-}
+HK_MODEL_Y_SHIM(valve4)
 
 static void partials(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *fx,
                      hk_real *fu, hk_real *yx, hk_real *yu) {
@@ -73,15 +48,11 @@ static void partials(const void *inst, const hk_real *x, const int32_t *d, const
 }
 
 const hk_model_class hk_valve4_class = {
-    .name = "valve4",
+    HK_MODEL_BASE(valve4, valve4),
     .section = "§4.2.4-4.2.7 (H3, H4, H5)",
     .header = "hydraulics/valve4.h",
-    .cname = "valve4",
-    .nx = 0, .nu = 5, .ny = 4, .np = 9, .nd = 0,
-    .u = us, .y = ys, .p = ps,
     .feedthrough = ft,
-    .size = sizeof(hk_valve4),
     .init = init,
-    .outputs = outputs,
+    .outputs = hk_valve4_outputs_,
     .partials = partials,
 };

@@ -38,8 +38,33 @@ typedef struct hk_valve4 {
   hk_real ky;    /**< q_b in L/min */
 } hk_valve4;
 
-/** The class descriptor. */
-extern const hk_model_class hk_valve4_class;
+/* The variables, once (hk_model.h): inputs, outputs, parameters (SI).
+ * Nominal parameters [illustrative]: a proportional valve, b = 20 mm, x_vmax = 0.5 mm (A_m = 1e-5 m^2,
+ * the catalogue's example), critical centre, the seed's oil, 200 bar: q_b = 53.7 L/min. */
+#define HK_VALVE4_X(X)
+#define HK_VALVE4_U(X)                         \
+  X(x_v, "1", -1.5, 1.5, 0, 1)                 \
+  X(p_s, "Pa", -1e4, 1e4, 200, HK_HYD_P_SCALE) \
+  X(p_r, "Pa", -1e4, 1e4, 0, HK_HYD_P_SCALE)   \
+  X(p_1, "Pa", -1e4, 1e4, 100, HK_HYD_P_SCALE) \
+  X(p_2, "Pa", -1e4, 1e4, 100, HK_HYD_P_SCALE)
+#define HK_VALVE4_Y(X)                              \
+  X(q_1, "m^3/s", -32767, 32767, 0, HK_HYD_Q_SCALE) \
+  X(q_2, "m^3/s", -32767, 32767, 0, HK_HYD_Q_SCALE) \
+  X(q_s, "m^3/s", -32767, 32767, 0, HK_HYD_Q_SCALE) \
+  X(q_r, "m^3/s", -32767, 32767, 0, HK_HYD_Q_SCALE)
+#define HK_VALVE4_P(X)                   \
+  X(b, "m", 1e-5, 1, 0.02)               \
+  X(x_vmax, "m", 1e-6, 0.1, 5e-4)        \
+  X(U, "m", 0, 0.1, 0)                   \
+  X(C_d, "1", 0.01, 1, HK_HYD_CD)        \
+  X(rho, "kg/m^3", 100, 2e4, HK_HYD_RHO) \
+  X(nu, "m^2/s", 1e-8, 1e-2, HK_HYD_NU)  \
+  X(Re_tr, "1", 1, 1e5, HK_HYD_RE_TR)    \
+  X(p_b, "Pa", 1e4, 1e9, 2e7)            \
+  X(C_lk, "m^3/(s Pa)", 0, 1e-6, 0)
+#define HK_VALVE4_D(X)
+HK_MODEL_DECLARE(valve4, HK_VALVE4);
 
 /** Orifice flows q*[4] (a, b, c, d) of (4.15) at u = (x_v, p_s, p_r, p_1, p_2); the partials in
  *  x_v (qx) and in each orifice's own per-unit drop (qd) when not NULL. */

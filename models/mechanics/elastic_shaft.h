@@ -18,8 +18,17 @@ typedef struct hk_elastic_shaft {
   double k_si;
 } hk_elastic_shaft;
 
-/** The class descriptor. */
-extern const hk_model_class hk_elastic_shaft_class;
+/* The variables, once (hk_model.h). */
+#define HK_ELASTIC_SHAFT_X(X) X(dtheta, "rad", -1e4, 1e4, 0, 1, HK_X_OTHER)
+#define HK_ELASTIC_SHAFT_U(X)      \
+  X(w_a, "rad/s", -1e4, 1e4, 0, 1) \
+  X(w_b, "rad/s", -1e4, 1e4, 0, 1)
+#define HK_ELASTIC_SHAFT_Y(X) X(T, "N m", -1e4, 1e4, 0, 1)
+#define HK_ELASTIC_SHAFT_P(X)       \
+  X(K_s, "N m/rad", 0, 1e9, 50)     \
+  X(D_s, "N m s/rad", 0, 1e9, 0.01)
+#define HK_ELASTIC_SHAFT_D(X)
+HK_MODEL_DECLARE(elastic_shaft, HK_ELASTIC_SHAFT);
 
 /** Output torque; u = (w_a, w_b). */
 static inline hk_real hk_elastic_shaft_torque(const hk_elastic_shaft *p, const hk_real *x, const hk_real *u) {

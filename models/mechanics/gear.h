@@ -36,8 +36,17 @@ typedef struct hk_gear {
   hk_scoef n;
 } hk_gear;
 
-/** The class descriptor. */
-extern const hk_model_class hk_gear_class;
+/* The variables, once (hk_model.h). */
+#define HK_GEAR_X(X)
+#define HK_GEAR_U(X)                \
+  X(w_in, "rad/s", -1e4, 1e4, 0, 1) \
+  X(T_out, "N m", -1e4, 1e4, 0, 1)
+#define HK_GEAR_Y(X)                 \
+  X(w_out, "rad/s", -1e4, 1e4, 0, 1) \
+  X(T_in, "N m", -1e4, 1e4, 0, 1)
+#define HK_GEAR_P(X) X(n, "1", 1e-4, 1e4, 0.1)
+#define HK_GEAR_D(X)
+HK_MODEL_DECLARE(gear, HK_GEAR);
 
 /** Outputs, uniform signature (hilkit compose): u = (w_in, T_out), y = (w_out, T_in). */
 static inline void hk_gear_y(const hk_gear *p, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *y) {

@@ -14,8 +14,15 @@ typedef struct hk_inertia {
   double j;
 } hk_inertia;
 
-/** The class descriptor. */
-extern const hk_model_class hk_inertia_class;
+/* The variables, once (hk_model.h). */
+#define HK_INERTIA_X(X) X(w, "rad/s", -1e4, 1e4, 0, 1, HK_X_VEL)
+#define HK_INERTIA_U(X) X(T, "N m", -1e4, 1e4, 0, 1)
+#define HK_INERTIA_Y(X) X(w, "rad/s", -1e4, 1e4, 0, 1)
+#define HK_INERTIA_P(X)            \
+  X(J, "kg m^2", 1e-12, 1e6, 1e-3) \
+  X(B, "N m s/rad", 0, 1e6, 1e-3)
+#define HK_INERTIA_D(X)
+HK_MODEL_DECLARE(inertia, HK_INERTIA);
 
 /** Derivative; u = (T). */
 static inline void hk_inertia_derivs(const hk_inertia *p, const hk_real *x, const hk_real *u, hk_real *dx) {

@@ -3,39 +3,21 @@
 
 #include "model_util.h"
 
-static const hk_var xs[] = {
-    {"x", "m", -1e4, 1e4, 0, 1, HK_X_POS},
-    {"v", "m/s", -1e4, 1e4, 0, 1, HK_X_VEL},
-};
-static const hk_var us[] = {{"F", "N", -1e4, 1e4, 0, 1, HK_X_OTHER}};
-static const hk_var ys[] = {
-    {"x", "m", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"v", "m/s", -1e4, 1e4, 0, 1, HK_X_OTHER},
-};
-static const hk_var ps[] = {
-    {"m", "kg", 1e-6, 1e6, 1.0, 1, HK_X_OTHER},
-    {"k", "N/m", 0, 1e9, 4.0, 1, HK_X_OTHER},
-    {"c", "N s/m", 0, 1e9, 0.4, 1, HK_X_OTHER},
-};
+HK_MODEL_TABLES(msd, HK_MSD);
 
 static hk_status init(void *inst, const double *p, hk_msg *msg) {
   hk_msd *m = inst;
+  const hk_msd_params *pp = HK_PARAMS(msd, p);
   hk_status st = HK_OK;
-  st = hk_coef_check(&m->k_m, p[1] / p[0], "k/m", msg);
-  if (st == HK_OK) st = hk_coef_check(&m->c_m, p[2] / p[0], "c/m", msg);
-  if (st == HK_OK) st = hk_coef_check(&m->inv_m, 1 / p[0], "1/m", msg);
-  m->m = p[0];
-  m->k = p[1];
+  st = hk_coef_check(&m->k_m, pp->k / pp->m, "k/m", msg);
+  if (st == HK_OK) st = hk_coef_check(&m->c_m, pp->c / pp->m, "c/m", msg);
+  if (st == HK_OK) st = hk_coef_check(&m->inv_m, 1 / pp->m, "1/m", msg);
+  m->m = pp->m;
+  m->k = pp->k;
   return st;
 }
 
-static void outputs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *y) {
-  hk_msd_y(inst, x, d, u, y);
-}
-
-static void derivs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *dx) {
-  hk_msd_dx(inst, x, d, u, dx);
-}
+HK_MODEL_SHIMS(msd)
 
 static void partials(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *fx,
                      hk_real *fu, hk_real *yx, hk_real *yu) {
@@ -55,17 +37,15 @@ static double energy(const void *inst, const hk_real *x, const int32_t *d) {
   return 0.5 * m->k * q * q + 0.5 * m->m * v * v;
 }
 
+/* HK_MODEL_BASE(msd, msd) written out: it would name the class "msd", and its .name has been
+ * "mass_spring_damper" (hk_model_class_find, README) */
 const hk_model_class hk_msd_class = {
-    .name = "mass_spring_damper",
+    .name = "mass_spring_damper", .cname = "msd", .size = sizeof(hk_msd),
+    HK_MODEL_COUNTS(msd), /* the class is called by its file's name, its C stem is msd */
+    HK_MODEL_FUNCS(msd),
     .section = "§2.3.4",
     .header = "mechanics/mass_spring_damper.h",
-    .cname = "msd",
-    .nx = 2, .nu = 1, .ny = 2, .np = 3, .nd = 0,
-    .x = xs, .u = us, .y = ys, .p = ps,
-    .size = sizeof(hk_msd),
     .init = init,
-    .outputs = outputs,
-    .derivs = derivs,
     .partials = partials,
     .energy = energy,
 };

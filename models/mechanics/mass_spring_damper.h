@@ -16,8 +16,20 @@ typedef struct hk_msd {
   double m, k;             /* SI, for the energy */
 } hk_msd;
 
-/** The class descriptor. */
-extern const hk_model_class hk_msd_class;
+/* The variables, once (hk_model.h). The class is hk_msd_class, its .name "mass_spring_damper". */
+#define HK_MSD_X(X)                      \
+  X(x, "m", -1e4, 1e4, 0, 1, HK_X_POS)   \
+  X(v, "m/s", -1e4, 1e4, 0, 1, HK_X_VEL)
+#define HK_MSD_U(X) X(F, "N", -1e4, 1e4, 0, 1)
+#define HK_MSD_Y(X)            \
+  X(x, "m", -1e4, 1e4, 0, 1)   \
+  X(v, "m/s", -1e4, 1e4, 0, 1)
+#define HK_MSD_P(X)          \
+  X(m, "kg", 1e-6, 1e6, 1.0) \
+  X(k, "N/m", 0, 1e9, 4.0)   \
+  X(c, "N s/m", 0, 1e9, 0.4)
+#define HK_MSD_D(X)
+HK_MODEL_DECLARE(msd, HK_MSD);
 
 /** Derivatives (inline so composed plants pay no call). */
 static inline void hk_msd_derivs(const hk_msd *p, const hk_real *x, const hk_real *u, hk_real *dx) {

@@ -25,8 +25,17 @@ typedef struct hk_rack_pinion {
   hk_scoef r;
 } hk_rack_pinion;
 
-/** The class descriptor. */
-extern const hk_model_class hk_rack_pinion_class;
+/* The variables, once (hk_model.h). */
+#define HK_RACK_PINION_X(X)
+#define HK_RACK_PINION_U(X)      \
+  X(w, "rad/s", -1e4, 1e4, 0, 1) \
+  X(F, "N", -1e4, 1e4, 0, 1)
+#define HK_RACK_PINION_Y(X)    \
+  X(v, "m/s", -1e4, 1e4, 0, 1) \
+  X(T, "N m", -1e4, 1e4, 0, 1)
+#define HK_RACK_PINION_P(X) X(r, "m", 1e-5, 1e3, 0.05)
+#define HK_RACK_PINION_D(X)
+HK_MODEL_DECLARE(rack_pinion, HK_RACK_PINION);
 
 /** Outputs, uniform signature (hilkit compose): u = (w, F), y = (v, T). */
 static inline void hk_rack_pinion_y(const hk_rack_pinion *p, const hk_real *x, const int32_t *d, const hk_real *u,

@@ -3,41 +3,19 @@
 
 #include "model_util.h"
 
-static const hk_var xs[] = {
-    {"w", "rad/s", -1e4, 1e4, 0, 1, HK_X_VEL},
-    /* one turn of headroom: the wrap runs after the step, the guard after the wrap */
-    {"theta", "rad", -1, 1, 0, HK_TURN, HK_X_POS},
-};
-static const hk_var us[] = {
-    {"T", "N m", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"T_L", "N m", -1e4, 1e4, 0, 1, HK_X_OTHER},
-};
-static const hk_var ys[] = {
-    {"w", "rad/s", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"theta", "rad", -0.5, 0.5, 0, HK_TURN, HK_X_OTHER},
-};
-static const hk_var ps[] = {
-    {"J", "kg m^2", 1e-12, 1e6, 1e-3, 1, HK_X_OTHER},
-    {"B", "N m s/rad", 0, 1e6, 1e-3, 1, HK_X_OTHER},
-};
-static const char *const ds[] = {"theta_rev"};
+HK_MODEL_TABLES(rigid_shaft, HK_RIGID_SHAFT);
 
 static hk_status init(void *inst, const double *p, hk_msg *msg) {
   hk_rigid_shaft *m = inst;
-  hk_status st = hk_scoef_set(&m->inv_j, 1 / p[0], "1/J", msg);
-  if (st == HK_OK) st = hk_scoef_set(&m->b_j, p[1] / p[0], "B/J", msg);
+  const hk_rigid_shaft_params *pp = HK_PARAMS(rigid_shaft, p);
+  hk_status st = hk_scoef_set(&m->inv_j, 1 / pp->J, "1/J", msg);
+  if (st == HK_OK) st = hk_scoef_set(&m->b_j, pp->B / pp->J, "B/J", msg);
   if (st == HK_OK) st = hk_turn_coef(&m->turn, msg);
-  m->j = p[0];
+  m->j = pp->J;
   return st;
 }
 
-static void outputs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *y) {
-  hk_rigid_shaft_y(inst, x, d, u, y);
-}
-
-static void derivs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *dx) {
-  hk_rigid_shaft_dx(inst, x, d, u, dx);
-}
+HK_MODEL_SHIMS(rigid_shaft)
 
 static void partials(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *fx,
                      hk_real *fu, hk_real *yx, hk_real *yu) {
@@ -64,17 +42,11 @@ static double energy(const void *inst, const hk_real *x, const int32_t *d) {
 }
 
 const hk_model_class hk_rigid_shaft_class = {
-    .name = "rigid_shaft",
+    HK_MODEL_BASE(rigid_shaft, rigid_shaft),
+    HK_MODEL_FUNCS(rigid_shaft),
     .section = "§3.2.2 (E1)",
     .header = "mechanics/rigid_shaft.h",
-    .cname = "rigid_shaft",
-    .nx = 2, .nu = 2, .ny = 2, .np = 2, .nd = 1,
-    .x = xs, .u = us, .y = ys, .p = ps,
-    .d_names = ds,
-    .size = sizeof(hk_rigid_shaft),
     .init = init,
-    .outputs = outputs,
-    .derivs = derivs,
     .partials = partials,
     .update = update,
     .energy = energy,

@@ -29,8 +29,22 @@ typedef struct hk_rigid_shaft {
   double j;                  /* SI, for the energy */
 } hk_rigid_shaft;
 
-/** The class descriptor. */
-extern const hk_model_class hk_rigid_shaft_class;
+/* The variables, once (hk_model.h). */
+#define HK_RIGID_SHAFT_X(X)                                                          \
+  X(w, "rad/s", -1e4, 1e4, 0, 1, HK_X_VEL)                                           \
+  /* one turn of headroom: the wrap runs after the step, the guard after the wrap */ \
+  X(theta, "rad", -1, 1, 0, HK_TURN, HK_X_POS)
+#define HK_RIGID_SHAFT_U(X)      \
+  X(T, "N m", -1e4, 1e4, 0, 1)   \
+  X(T_L, "N m", -1e4, 1e4, 0, 1)
+#define HK_RIGID_SHAFT_Y(X)              \
+  X(w, "rad/s", -1e4, 1e4, 0, 1)         \
+  X(theta, "rad", -0.5, 0.5, 0, HK_TURN)
+#define HK_RIGID_SHAFT_P(X)        \
+  X(J, "kg m^2", 1e-12, 1e6, 1e-3) \
+  X(B, "N m s/rad", 0, 1e6, 1e-3)
+#define HK_RIGID_SHAFT_D(X) X(theta_rev)
+HK_MODEL_DECLARE(rigid_shaft, HK_RIGID_SHAFT);
 
 /** Outputs, uniform signature (hilkit compose): w, theta. */
 static inline void hk_rigid_shaft_y(const hk_rigid_shaft *p, const hk_real *x, const int32_t *d, const hk_real *u,

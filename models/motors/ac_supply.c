@@ -3,31 +3,16 @@
 
 #include "model_util.h"
 
-static const hk_var xs[] = {{"phi", "rad", -0.5, 0.5, 0, HK_TURN, HK_X_OTHER}};
-static const hk_var us[] = {
-    {"U", "V", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"f", "Hz", -1e4, 1e4, 50, 1, HK_X_OTHER},
-};
-static const hk_var ys[] = {
-    {"u_a", "V", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"u_b", "V", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"phi", "rad", -0.5, 0.5, 0, HK_TURN, HK_X_OTHER},
-};
+HK_MODEL_TABLES_SIGNALS(ac_supply, HK_AC_SUPPLY);
+
 static const uint32_t feedthrough[] = {1u << 0, 1u << 0, 0};
-static const char *const d_names[] = {"rev"};
 
 static hk_status init(void *inst, const double *p, hk_msg *msg) {
   (void)inst, (void)p, (void)msg;
   return HK_OK;
 }
 
-static void outputs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *y) {
-  hk_ac_supply_y(inst, x, d, u, y);
-}
-
-static void derivs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *dx) {
-  hk_ac_supply_dx(inst, x, d, u, dx);
-}
+HK_MODEL_SHIMS(ac_supply)
 
 static void partials(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *fx,
                      hk_real *fu, hk_real *yx, hk_real *yu) {
@@ -49,18 +34,12 @@ static void update(const void *inst, hk_real *x, int32_t *d, const hk_real *u) {
 }
 
 const hk_model_class hk_ac_supply_class = {
-    .name = "ac_supply",
+    HK_MODEL_BASE(ac_supply, ac_supply),
+    HK_MODEL_FUNCS(ac_supply),
     .section = "§3.9 (3.292) (E20/E21 excitation)",
     .header = "motors/ac_supply.h",
-    .cname = "ac_supply",
-    .nx = 1, .nu = 2, .ny = 3, .np = 0, .nd = 1,
-    .x = xs, .u = us, .y = ys, .p = NULL,
-    .d_names = d_names,
     .feedthrough = feedthrough,
-    .size = sizeof(hk_ac_supply),
     .init = init,
-    .outputs = outputs,
-    .derivs = derivs,
     .partials = partials,
     .update = update,
 };

@@ -27,8 +27,19 @@ typedef struct hk_ac_supply {
   char unused;
 } hk_ac_supply;
 
-/** The class descriptor: state phi (turns), d[0] turns; inputs U, f; outputs u_a, u_b, phi. */
-extern const hk_model_class hk_ac_supply_class;
+/* The variables, once (hk_model.h): state phi (turns), d[0] turns; inputs U, f; outputs u_a, u_b, phi;
+ * no parameters. */
+#define HK_AC_SUPPLY_X(X) X(phi, "rad", -0.5, 0.5, 0, HK_TURN, HK_X_OTHER)
+#define HK_AC_SUPPLY_U(X)      \
+  X(U, "V", -1e4, 1e4, 0, 1)   \
+  X(f, "Hz", -1e4, 1e4, 50, 1)
+#define HK_AC_SUPPLY_Y(X)              \
+  X(u_a, "V", -1e4, 1e4, 0, 1)         \
+  X(u_b, "V", -1e4, 1e4, 0, 1)         \
+  X(phi, "rad", -0.5, 0.5, 0, HK_TURN)
+#define HK_AC_SUPPLY_P(X)
+#define HK_AC_SUPPLY_D(X) X(rev)
+HK_MODEL_DECLARE_SIGNALS(ac_supply, HK_AC_SUPPLY);
 
 /** Outputs, uniform signature; u = (U, f). */
 static inline void hk_ac_supply_y(const hk_ac_supply *p, const hk_real *x, const int32_t *d, const hk_real *u,

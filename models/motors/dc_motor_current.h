@@ -49,8 +49,42 @@ typedef struct hk_dc_motor_current {
 /** The lag class shares the coefficients. */
 typedef hk_dc_motor_current hk_dc_motor_current_lag;
 
-/** The class descriptors. */
-extern const hk_model_class hk_dc_motor_current_class, hk_dc_motor_current_lag_class;
+/* The variables, once (hk_model.h). Nominal parameters: the servo4 motor's K_T and J_m; w_n = 300 rad/s, I_n = 10 A,
+ * a 1 ms current loop. The ideal loop: */
+#define HK_DC_MOTOR_CURRENT_X(X)                                            \
+  X(w_m, "rad/s", -100, 100, 0, 1, HK_X_VEL) /* per-unit of w_n (xscale) */ \
+  X(theta_m, "rad", -1, 1, 0, HK_TURN, HK_X_POS)
+#define HK_DC_MOTOR_CURRENT_U(X) \
+  X(i_d, "A", -1e4, 1e4, 0, 1)   \
+  X(T_L, "N m", -1e4, 1e4, 0, 1)
+#define HK_DC_MOTOR_CURRENT_Y(X)           \
+  X(w_m, "rad/s", -1e4, 1e4, 0, 1)         \
+  X(theta_m, "rad", -0.5, 0.5, 0, HK_TURN)
+#define HK_DC_MOTOR_CURRENT_P(X)     \
+  X(K_T, "N m/A", 1e-9, 1e3, 0.05)   \
+  X(J_m, "kg m^2", 1e-12, 1e6, 1e-4) \
+  X(B_m, "N m s/rad", 0, 1e6, 0)     \
+  X(w_n, "rad/s", 1e-3, 1e6, 300)
+#define HK_DC_MOTOR_CURRENT_D(X) X(theta_m_rev)
+HK_MODEL_DECLARE(dc_motor_current, HK_DC_MOTOR_CURRENT);
+
+/* The loop with a lag: the current as a state, the ideal loop's inputs, parameters T_i and I_n added. */
+#define HK_DC_MOTOR_CURRENT_LAG_X(X)                                          \
+  X(i_a, "A", -100, 100, 0, 1, HK_X_OTHER)     /* per-unit of I_n (xscale) */ \
+  X(w_m, "rad/s", -100, 100, 0, 1, HK_X_OTHER) /* per-unit of w_n (xscale) */ \
+  X(theta_m, "rad", -1, 1, 0, HK_TURN, HK_X_OTHER)
+#define HK_DC_MOTOR_CURRENT_LAG_U(X) HK_DC_MOTOR_CURRENT_U(X)
+#define HK_DC_MOTOR_CURRENT_LAG_Y(X)       \
+  X(i_a, "A", -1e4, 1e4, 0, 1)             \
+  X(w_m, "rad/s", -1e4, 1e4, 0, 1)         \
+  X(theta_m, "rad", -0.5, 0.5, 0, HK_TURN) \
+  X(T, "N m", -1e4, 1e4, 0, 1)
+#define HK_DC_MOTOR_CURRENT_LAG_P(X) \
+  HK_DC_MOTOR_CURRENT_P(X)           \
+  X(T_i, "s", 1e-7, 1e3, 1e-3)       \
+  X(I_n, "A", 1e-6, 1e6, 10)
+#define HK_DC_MOTOR_CURRENT_LAG_D(X) HK_DC_MOTOR_CURRENT_D(X)
+HK_MODEL_DECLARE(dc_motor_current_lag, HK_DC_MOTOR_CURRENT_LAG);
 
 /** Ideal loop: outputs (w_m, theta_m); x = (w*, theta), u = (i_d, T_L). */
 static inline void hk_dc_motor_current_y(const hk_dc_motor_current *p, const hk_real *x, const int32_t *d,

@@ -1,55 +1,21 @@
 /* dc_motor_field.c - seed §3.8.1-3.8.2 (E18). */
 #include "motors/dc_motor_field.h"
 
-static const hk_var xs[] = {
-    {"lambda_e", "V s", -100, 100, 1, 1, HK_X_OTHER}, /* per-unit of lambda_bar (xscale); starts at rated */
-    {"i_a", "A", -100, 100, 0, 1, HK_X_OTHER},        /* per-unit of I_b (xscale) */
-    {"w_m", "rad/s", -100, 100, 0, 1, HK_X_OTHER},    /* per-unit of w_b (xscale) */
-    {"theta_m", "rad", -1, 1, 0, HK_TURN, HK_X_OTHER},
-};
-static const hk_var us[] = {
-    {"u_e", "V", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"u_a", "V", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"T_L", "N m", -1e4, 1e4, 0, 1, HK_X_OTHER},
-};
-static const hk_var ys[] = {
-    {"i_e", "A", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"i_a", "A", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"w_m", "rad/s", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"theta_m", "rad", -0.5, 0.5, 0, HK_TURN, HK_X_OTHER},
-    {"T", "N m", -1e4, 1e4, 0, 1, HK_X_OTHER},
-};
-/* nominal: the servo4 armature (K = k_e lambda_bar = 0.05) with a 5 V, 0.1 A, 0.1 s field */
-static const hk_var ps[] = {
-    {"R_e", "ohm", 1e-6, 1e6, 50, 1, HK_X_OTHER},
-    {"L_e", "H", 1e-9, 1e4, 5, 1, HK_X_OTHER},
-    {"R_a", "ohm", 1e-6, 1e6, 1.0, 1, HK_X_OTHER},
-    {"L_a", "H", 1e-9, 1e3, 1e-3, 1, HK_X_OTHER},
-    {"k_e", "1/rad", 1e-9, 1e6, 0.1, 1, HK_X_OTHER},
-    {"J_m", "kg m^2", 1e-12, 1e6, 1e-4, 1, HK_X_OTHER},
-    {"lambda_bar", "V s", 1e-9, 1e6, 0.5, 1, HK_X_OTHER},
-    {"U_n", "V", 1e-3, 1e6, 12, 1, HK_X_OTHER},
-};
-static const char *const dn[] = {"theta_m_rev"};
+HK_MODEL_TABLES(dc_motor_field, HK_DC_MOTOR_FIELD);
 
 static hk_status init(void *inst, const double *p, hk_msg *msg) {
   hk_dc_motor_field *m = inst;
-  double re = p[0], le = p[1], lam = p[6];
+  const hk_dc_motor_field_params *pp = HK_PARAMS(dc_motor_field, p);
+  double re = pp->R_e, le = pp->L_e, lam = pp->lambda_bar;
   hk_status st = hk_coef_check(&m->c_e, 1 / lam, "1/lambda_bar", msg);
   if (st == HK_OK) st = hk_coef_check(&m->a_f, re / le, "1/T_e = R_e/L_e", msg);
   if (st == HK_OK) st = hk_coef_check(&m->i_eb, lam / le, "lambda_bar/L_e", msg);
-  if (st == HK_OK) st = hk_dc_armature_init(&m->a, p[2], p[3], p[4] * lam, p[5], p[7], msg);
+  if (st == HK_OK) st = hk_dc_armature_init(&m->a, pp->R_a, pp->L_a, pp->k_e * lam, pp->J_m, pp->U_n, msg);
   m->l_e = le, m->lam = lam;
   return st;
 }
 
-static void outputs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *y) {
-  hk_dc_motor_field_y(inst, x, d, u, y);
-}
-
-static void derivs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *dx) {
-  hk_dc_motor_field_dx(inst, x, d, u, dx);
-}
+HK_MODEL_SHIMS(dc_motor_field)
 
 static void partials(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *fx,
                      hk_real *fu, hk_real *yx, hk_real *yu) {
@@ -88,17 +54,11 @@ static double xscale(const void *inst, int i) {
 }
 
 const hk_model_class hk_dc_motor_field_class = {
-    .name = "dc_motor_field",
+    HK_MODEL_BASE(dc_motor_field, dc_motor_field),
+    HK_MODEL_FUNCS(dc_motor_field),
     .section = "§3.8.1-3.8.2 (E18)",
     .header = "motors/dc_motor_field.h",
-    .cname = "dc_motor_field",
-    .nx = 4, .nu = 3, .ny = 5, .np = 8, .nd = 1,
-    .x = xs, .u = us, .y = ys, .p = ps,
-    .d_names = dn,
-    .size = sizeof(hk_dc_motor_field),
     .init = init,
-    .outputs = outputs,
-    .derivs = derivs,
     .partials = partials,
     .update = update,
     .energy = energy,

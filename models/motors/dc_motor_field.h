@@ -35,8 +35,34 @@ typedef struct hk_dc_motor_field {
   double l_e, lam;  /**< SI L_e, lambda_bar */
 } hk_dc_motor_field;
 
-/** The class descriptor. */
-extern const hk_model_class hk_dc_motor_field_class;
+/* The variables, once (hk_model.h). Nominal parameters: the servo4 armature (K = k_e lambda_bar = 0.05) with a
+ * 5 V, 0.1 A, 0.1 s field. */
+#define HK_DC_MOTOR_FIELD_X(X)                                                                           \
+  X(lambda_e, "V s", -100, 100, 1, 1, HK_X_OTHER) /* per-unit of lambda_bar (xscale); starts at rated */ \
+  X(i_a, "A", -100, 100, 0, 1, HK_X_OTHER)        /* per-unit of I_b (xscale) */                         \
+  X(w_m, "rad/s", -100, 100, 0, 1, HK_X_OTHER)    /* per-unit of w_b (xscale) */                         \
+  X(theta_m, "rad", -1, 1, 0, HK_TURN, HK_X_OTHER)
+#define HK_DC_MOTOR_FIELD_U(X)   \
+  X(u_e, "V", -1e4, 1e4, 0, 1)   \
+  X(u_a, "V", -1e4, 1e4, 0, 1)   \
+  X(T_L, "N m", -1e4, 1e4, 0, 1)
+#define HK_DC_MOTOR_FIELD_Y(X)             \
+  X(i_e, "A", -1e4, 1e4, 0, 1)             \
+  X(i_a, "A", -1e4, 1e4, 0, 1)             \
+  X(w_m, "rad/s", -1e4, 1e4, 0, 1)         \
+  X(theta_m, "rad", -0.5, 0.5, 0, HK_TURN) \
+  X(T, "N m", -1e4, 1e4, 0, 1)
+#define HK_DC_MOTOR_FIELD_P(X)         \
+  X(R_e, "ohm", 1e-6, 1e6, 50)         \
+  X(L_e, "H", 1e-9, 1e4, 5)            \
+  X(R_a, "ohm", 1e-6, 1e6, 1.0)        \
+  X(L_a, "H", 1e-9, 1e3, 1e-3)         \
+  X(k_e, "1/rad", 1e-9, 1e6, 0.1)      \
+  X(J_m, "kg m^2", 1e-12, 1e6, 1e-4)   \
+  X(lambda_bar, "V s", 1e-9, 1e6, 0.5) \
+  X(U_n, "V", 1e-3, 1e6, 12)
+#define HK_DC_MOTOR_FIELD_D(X) X(theta_m_rev)
+HK_MODEL_DECLARE(dc_motor_field, HK_DC_MOTOR_FIELD);
 
 /** Outputs (i_e, i_a, w_m, theta_m, T); x = (lambda*, i*, w*, theta). */
 static inline void hk_dc_motor_field_y(const hk_dc_motor_field *p, const hk_real *x, const int32_t *d,

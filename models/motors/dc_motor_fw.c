@@ -1,44 +1,17 @@
 /* dc_motor_fw.c - seed §3.8.3 (E19). */
 #include "motors/dc_motor_fw.h"
 
-static const hk_var xs[] = {
-    {"i_a", "A", -100, 100, 0, 1, HK_X_OTHER},     /* per-unit of U/R_a (xscale) */
-    {"w_m", "rad/s", -100, 100, 0, 1, HK_X_OTHER}, /* per-unit of U/(k_f lambda_bar) (xscale) */
-    {"theta_m", "rad", -1, 1, 0, HK_TURN, HK_X_OTHER},
-};
-static const hk_var us[] = {
-    {"u_a", "V", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"T_L", "N m", -1e4, 1e4, 0, 1, HK_X_OTHER},
-};
-static const hk_var ys[] = {
-    {"i_a", "A", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"w_m", "rad/s", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"theta_m", "rad", -0.5, 0.5, 0, HK_TURN, HK_X_OTHER},
-    {"T", "N m", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"lambda_e", "V s", 0, 1e4, 0, 1, HK_X_OTHER},
-    {"e_a", "V", -1e4, 1e4, 0, 1, HK_X_OTHER},
-};
-/* nominal: the servo4 armature with a 0.5 V s field (K = 0.05 at full field), 12 V supply,
- * weakening above 10 V emf (base speed 200 rad/s), a light rotor */
-static const hk_var ps[] = {
-    {"R_a", "ohm", 1e-6, 1e6, 1.0, 1, HK_X_OTHER},
-    {"L_a", "H", 1e-9, 1e3, 1e-3, 1, HK_X_OTHER},
-    {"k_f", "1/rad", 1e-9, 1e6, 0.1, 1, HK_X_OTHER},
-    {"J_m", "kg m^2", 1e-12, 1e6, 1e-5, 1, HK_X_OTHER},
-    {"lambda_bar", "V s", 1e-9, 1e6, 0.5, 1, HK_X_OTHER},
-    {"U", "V", 1e-3, 1e4, 12, 1, HK_X_OTHER},
-    {"e_max", "V", 1e-6, 1e4, 10, 1, HK_X_OTHER},
-};
-static const char *const dn[] = {"theta_m_rev"};
+HK_MODEL_TABLES(dc_motor_fw, HK_DC_MOTOR_FW);
 
 static hk_status init(void *inst, const double *p, hk_msg *msg) {
   hk_dc_motor_fw *m = inst;
-  double lam = p[4], u = p[5], e = p[6];
+  const hk_dc_motor_fw_params *pp = HK_PARAMS(dc_motor_fw, p);
+  double lam = pp->lambda_bar, u = pp->U, e = pp->e_max;
   if (e > u) {
     hk_msgf(msg, "e_max = %g V above U = %g V: the emf limit must not exceed the supply", e, u);
     return HK_EINVAL;
   }
-  hk_status st = hk_dc_armature_init(&m->a, p[0], p[1], p[2] * lam, p[3], u, msg);
+  hk_status st = hk_dc_armature_init(&m->a, pp->R_a, pp->L_a, pp->k_f * lam, pp->J_m, u, msg);
   if (st == HK_OK) st = hk_coef_check(&m->u_max, u, "U", msg);
   if (st == HK_OK) st = hk_coef_check(&m->e_s, e / u, "e_max/U", msg);
   if (st == HK_OK) st = hk_coef_check(&m->lam_b, lam, "lambda_bar", msg);
@@ -50,13 +23,7 @@ static hk_status init(void *inst, const double *p, hk_msg *msg) {
   return st;
 }
 
-static void outputs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *y) {
-  hk_dc_motor_fw_y(inst, x, d, u, y);
-}
-
-static void derivs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *dx) {
-  hk_dc_motor_fw_dx(inst, x, d, u, dx);
-}
+HK_MODEL_SHIMS(dc_motor_fw)
 
 /* lambda* and its slope in w*: 0 at full field, -lambda* / w* when weakened */
 static void partials(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *fx,
@@ -95,17 +62,11 @@ static double energy(const void *inst, const hk_real *x, const int32_t *d) {
 static double xscale(const void *inst, int i) { return hk_dc_armature_xscale(&((const hk_dc_motor_fw *)inst)->a, i); }
 
 const hk_model_class hk_dc_motor_fw_class = {
-    .name = "dc_motor_fw",
+    HK_MODEL_BASE(dc_motor_fw, dc_motor_fw),
+    HK_MODEL_FUNCS(dc_motor_fw),
     .section = "§3.8.3 (E19)",
     .header = "motors/dc_motor_fw.h",
-    .cname = "dc_motor_fw",
-    .nx = 3, .nu = 2, .ny = 6, .np = 7, .nd = 1,
-    .x = xs, .u = us, .y = ys, .p = ps,
-    .d_names = dn,
-    .size = sizeof(hk_dc_motor_fw),
     .init = init,
-    .outputs = outputs,
-    .derivs = derivs,
     .partials = partials,
     .update = update,
     .energy = energy,

@@ -36,8 +36,32 @@ typedef struct hk_dc_motor_fw {
   hk_real lam_b;    /**< lambda_bar [V s] */
 } hk_dc_motor_fw;
 
-/** The class descriptor. */
-extern const hk_model_class hk_dc_motor_fw_class;
+/* The variables, once (hk_model.h). Nominal parameters: the servo4 armature with a 0.5 V s field (K = 0.05 at full
+ * field), 12 V supply, weakening above 10 V emf (base speed 200 rad/s), a light rotor. */
+#define HK_DC_MOTOR_FW_X(X)                                                                  \
+  X(i_a, "A", -100, 100, 0, 1, HK_X_OTHER)     /* per-unit of U/R_a (xscale) */              \
+  X(w_m, "rad/s", -100, 100, 0, 1, HK_X_OTHER) /* per-unit of U/(k_f lambda_bar) (xscale) */ \
+  X(theta_m, "rad", -1, 1, 0, HK_TURN, HK_X_OTHER)
+#define HK_DC_MOTOR_FW_U(X)      \
+  X(u_a, "V", -1e4, 1e4, 0, 1)   \
+  X(T_L, "N m", -1e4, 1e4, 0, 1)
+#define HK_DC_MOTOR_FW_Y(X)                \
+  X(i_a, "A", -1e4, 1e4, 0, 1)             \
+  X(w_m, "rad/s", -1e4, 1e4, 0, 1)         \
+  X(theta_m, "rad", -0.5, 0.5, 0, HK_TURN) \
+  X(T, "N m", -1e4, 1e4, 0, 1)             \
+  X(lambda_e, "V s", 0, 1e4, 0, 1)         \
+  X(e_a, "V", -1e4, 1e4, 0, 1)
+#define HK_DC_MOTOR_FW_P(X)            \
+  X(R_a, "ohm", 1e-6, 1e6, 1.0)        \
+  X(L_a, "H", 1e-9, 1e3, 1e-3)         \
+  X(k_f, "1/rad", 1e-9, 1e6, 0.1)      \
+  X(J_m, "kg m^2", 1e-12, 1e6, 1e-5)   \
+  X(lambda_bar, "V s", 1e-9, 1e6, 0.5) \
+  X(U, "V", 1e-3, 1e4, 12)             \
+  X(e_max, "V", 1e-6, 1e4, 10)
+#define HK_DC_MOTOR_FW_D(X) X(theta_m_rev)
+HK_MODEL_DECLARE(dc_motor_fw, HK_DC_MOTOR_FW);
 
 /** The field demand lambda_ed/lambda_bar (3.273) at w*; no division at or below base speed. */
 static inline hk_real hk_dc_motor_fw_lambda(const hk_dc_motor_fw *p, hk_real w) {

@@ -3,59 +3,10 @@
 
 #include "model_util.h"
 
-/* ---- metadata: the electrical part first, so both classes share indices 0..3 / 0..6 ---- */
+/* ---- metadata (the lists in induction_motor.h) ------------------------------------------ */
 
-/* per-unit states: their bases come from xscale (I_b, lambda_b); the scales here are the nominal ones */
-static const hk_var xs[] = {
-    {"i_a", "A", -1000, 1000, 0, 10, HK_X_OTHER},
-    {"i_b", "A", -1000, 1000, 0, 10, HK_X_OTHER},
-    {"lambda_a", "Wb", -100, 100, 0, 0.3183, HK_X_OTHER},
-    {"lambda_b", "Wb", -100, 100, 0, 0.3183, HK_X_OTHER},
-    {"w_m", "rad/s", -1e4, 1e4, 0, 1, HK_X_VEL},
-    {"theta", "rad", -0.5, 0.5, 0, HK_TURN, HK_X_POS}, /* turns, whole turns in d[0] */
-};
-static const hk_var us[] = {
-    {"u_a", "V", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"u_b", "V", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"T_L", "N m", -1e4, 1e4, 0, 1, HK_X_OTHER},
-};
-static const hk_var us_el[] = {
-    {"u_a", "V", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"u_b", "V", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"w_m", "rad/s", -1e4, 1e4, 0, 1, HK_X_OTHER},
-};
-static const hk_var ys[] = {
-    {"i_a", "A", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"i_b", "A", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"T", "N m", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"lambda_R", "Wb", 0, 1e3, 0, 1, HK_X_OTHER},
-    {"rho", "rad", -0.5, 0.5, 0, HK_TURN, HK_X_OTHER},
-    {"i_Sd", "A", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"i_Sq", "A", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"w_m", "rad/s", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"theta", "rad", -0.5, 0.5, 0, HK_TURN, HK_X_OTHER},
-};
-/* nominal values: the catalogue's E21 test machine (energy check, 100 V at 50 Hz) */
-#define P_ELEC                                                                                     \
-  {"R_S", "ohm", 1e-6, 1e4, 1.0, 1, HK_X_OTHER}, {"R_R", "ohm", 1e-6, 1e4, 0.8, 1, HK_X_OTHER},    \
-      {"L_S", "H", 1e-9, 1e3, 0.1, 1, HK_X_OTHER}, {"L_R", "H", 1e-9, 1e3, 0.1, 1, HK_X_OTHER},    \
-      {"M", "H", 1e-9, 1e3, 0.095, 1, HK_X_OTHER}
-#define P_BASES                                                                                    \
-  {"U_b", "V", 1e-3, 1e6, 100.0, 1, HK_X_OTHER}, {"I_b", "A", 1e-6, 1e6, 10.0, 1, HK_X_OTHER},     \
-      {"w_b", "rad/s", 1e-3, 1e6, 314.15926535897932, 1, HK_X_OTHER}
-static const hk_var ps[] = {
-    P_ELEC,
-    {"J_m", "kg m^2", 1e-9, 1e6, 0.02, 1, HK_X_OTHER},
-    {"p", "1", 1, 64, 1, 1, HK_X_OTHER},
-    {"B_m", "N m s/rad", 0, 1e6, 0, 1, HK_X_OTHER},
-    P_BASES,
-};
-static const hk_var ps_el[] = {
-    P_ELEC,
-    {"p", "1", 1, 64, 1, 1, HK_X_OTHER},
-    P_BASES,
-};
-static const char *const d_names[] = {"rev"};
+HK_MODEL_TABLES(induction_motor, HK_INDUCTION_MOTOR);
+HK_MODEL_TABLES(induction_motor_el, HK_INDUCTION_MOTOR_EL);
 
 /* ---- init ----------------------------------------------------------------------------- */
 
@@ -105,11 +56,14 @@ static hk_status init_common(hk_induction_motor *m, double rs, double rr, double
 }
 
 static hk_status init(void *inst, const double *p, hk_msg *msg) {
-  return init_common(inst, p[0], p[1], p[2], p[3], p[4], p[6], p[8], p[9], p[10], p[5], p[7], msg);
+  const hk_induction_motor_params *pp = HK_PARAMS(induction_motor, p);
+  return init_common(inst, pp->R_S, pp->R_R, pp->L_S, pp->L_R, pp->M, pp->p, pp->U_b, pp->I_b, pp->w_b, pp->J_m,
+                     pp->B_m, msg);
 }
 
 static hk_status init_el(void *inst, const double *p, hk_msg *msg) {
-  return init_common(inst, p[0], p[1], p[2], p[3], p[4], p[5], p[6], p[7], p[8], 0, 0, msg);
+  const hk_induction_motor_el_params *pp = HK_PARAMS(induction_motor_el, p);
+  return init_common(inst, pp->R_S, pp->R_R, pp->L_S, pp->L_R, pp->M, pp->p, pp->U_b, pp->I_b, pp->w_b, 0, 0, msg);
 }
 
 static double xscale(const void *inst, int i) {
@@ -119,21 +73,8 @@ static double xscale(const void *inst, int i) {
 
 /* ---- step functions ------------------------------------------------------------------- */
 
-static void outputs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *y) {
-  hk_induction_motor_y(inst, x, d, u, y);
-}
-
-static void derivs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *dx) {
-  hk_induction_motor_dx(inst, x, d, u, dx);
-}
-
-static void outputs_el(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *y) {
-  hk_induction_motor_el_y(inst, x, d, u, y);
-}
-
-static void derivs_el(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *dx) {
-  hk_induction_motor_el_dx(inst, x, d, u, dx);
-}
+HK_MODEL_SHIMS(induction_motor)
+HK_MODEL_SHIMS(induction_motor_el)
 
 static void update(const void *inst, hk_real *x, int32_t *d, const hk_real *u) {
   (void)inst, (void)u;
@@ -240,17 +181,11 @@ static double energy(const void *inst, const hk_real *x, const int32_t *d) {
 /* ---- classes -------------------------------------------------------------------------- */
 
 const hk_model_class hk_induction_motor_class = {
-    .name = "induction_motor",
+    HK_MODEL_BASE(induction_motor, induction_motor),
+    HK_MODEL_FUNCS(induction_motor),
     .section = "§3.10 (E21)",
     .header = "motors/induction_motor.h",
-    .cname = "induction_motor",
-    .nx = 6, .nu = 3, .ny = 9, .np = 11, .nd = 1,
-    .x = xs, .u = us, .y = ys, .p = ps,
-    .d_names = d_names,
-    .size = sizeof(hk_induction_motor),
     .init = init,
-    .outputs = outputs,
-    .derivs = derivs,
     .partials = partials,
     .update = update,
     .energy = energy,
@@ -258,16 +193,11 @@ const hk_model_class hk_induction_motor_class = {
 };
 
 const hk_model_class hk_induction_motor_el_class = {
-    .name = "induction_motor_el",
+    HK_MODEL_BASE(induction_motor_el, induction_motor_el),
+    HK_MODEL_FUNCS(induction_motor_el),
     .section = "§3.10 (E21), electrical part",
     .header = "motors/induction_motor.h",
-    .cname = "induction_motor_el",
-    .nx = 4, .nu = 3, .ny = 7, .np = 9, .nd = 0,
-    .x = xs, .u = us_el, .y = ys, .p = ps_el,
-    .size = sizeof(hk_induction_motor_el),
     .init = init_el,
-    .outputs = outputs_el,
-    .derivs = derivs_el,
     .partials = partials_el,
     .energy = energy_el,
     .xscale = xscale,

@@ -99,10 +99,67 @@ typedef struct hk_induction_motor {
 /** The electrical part alone shares the instance layout. */
 typedef hk_induction_motor hk_induction_motor_el;
 
-/** The class descriptor: states i_a, i_b, lambda_a, lambda_b, w_m, theta; d[0] turns. */
-extern const hk_model_class hk_induction_motor_class;
-/** The electrical part alone: states i_a, i_b, lambda_a, lambda_b; inputs u_a, u_b, w_m. */
-extern const hk_model_class hk_induction_motor_el_class;
+/* The variables, once (hk_model.h). The electrical part's lists open the motor's, so both classes share the
+ * indices 0..3 of the states, 0..6 of the outputs (and the code behind them). The states are per-unit: their bases
+ * come from xscale (I_b, lambda_b); the scales here are the nominal ones. Nominal parameters: the catalogue's E21
+ * test machine (energy check, 100 V at 50 Hz). */
+#define HK_INDUCTION_MOTOR_EL_X(X)                    \
+  X(i_a, "A", -1000, 1000, 0, 10, HK_X_OTHER)         \
+  X(i_b, "A", -1000, 1000, 0, 10, HK_X_OTHER)         \
+  X(lambda_a, "Wb", -100, 100, 0, 0.3183, HK_X_OTHER) \
+  X(lambda_b, "Wb", -100, 100, 0, 0.3183, HK_X_OTHER)
+#define HK_INDUCTION_MOTOR_EL_Y(X)     \
+  X(i_a, "A", -1e4, 1e4, 0, 1)         \
+  X(i_b, "A", -1e4, 1e4, 0, 1)         \
+  X(T, "N m", -1e4, 1e4, 0, 1)         \
+  X(lambda_R, "Wb", 0, 1e3, 0, 1)      \
+  X(rho, "rad", -0.5, 0.5, 0, HK_TURN) \
+  X(i_Sd, "A", -1e4, 1e4, 0, 1)        \
+  X(i_Sq, "A", -1e4, 1e4, 0, 1)
+#define HK_INDUCTION_MOTOR_P_ELEC_(X) \
+  X(R_S, "ohm", 1e-6, 1e4, 1.0)       \
+  X(R_R, "ohm", 1e-6, 1e4, 0.8)       \
+  X(L_S, "H", 1e-9, 1e3, 0.1)         \
+  X(L_R, "H", 1e-9, 1e3, 0.1)         \
+  X(M, "H", 1e-9, 1e3, 0.095)
+#define HK_INDUCTION_MOTOR_P_BASES_(X)           \
+  X(U_b, "V", 1e-3, 1e6, 100.0)                  \
+  X(I_b, "A", 1e-6, 1e6, 10.0)                   \
+  X(w_b, "rad/s", 1e-3, 1e6, 314.15926535897932)
+
+/* The motor: states i_a, i_b, lambda_a, lambda_b, w_m, theta; d[0] turns. */
+#define HK_INDUCTION_MOTOR_X(X)                                                     \
+  HK_INDUCTION_MOTOR_EL_X(X)                                                        \
+  X(w_m, "rad/s", -1e4, 1e4, 0, 1, HK_X_VEL)                                        \
+  X(theta, "rad", -0.5, 0.5, 0, HK_TURN, HK_X_POS) /* turns, whole turns in d[0] */
+#define HK_INDUCTION_MOTOR_U(X)  \
+  X(u_a, "V", -1e4, 1e4, 0, 1)   \
+  X(u_b, "V", -1e4, 1e4, 0, 1)   \
+  X(T_L, "N m", -1e4, 1e4, 0, 1)
+#define HK_INDUCTION_MOTOR_Y(X)          \
+  HK_INDUCTION_MOTOR_EL_Y(X)             \
+  X(w_m, "rad/s", -1e4, 1e4, 0, 1)       \
+  X(theta, "rad", -0.5, 0.5, 0, HK_TURN)
+#define HK_INDUCTION_MOTOR_P(X)     \
+  HK_INDUCTION_MOTOR_P_ELEC_(X)     \
+  X(J_m, "kg m^2", 1e-9, 1e6, 0.02) \
+  X(p, "1", 1, 64, 1)               \
+  X(B_m, "N m s/rad", 0, 1e6, 0)    \
+  HK_INDUCTION_MOTOR_P_BASES_(X)
+#define HK_INDUCTION_MOTOR_D(X) X(rev)
+HK_MODEL_DECLARE(induction_motor, HK_INDUCTION_MOTOR);
+
+/* The electrical part alone: states i_a, i_b, lambda_a, lambda_b; inputs u_a, u_b, w_m. */
+#define HK_INDUCTION_MOTOR_EL_U(X) \
+  X(u_a, "V", -1e4, 1e4, 0, 1)     \
+  X(u_b, "V", -1e4, 1e4, 0, 1)     \
+  X(w_m, "rad/s", -1e4, 1e4, 0, 1)
+#define HK_INDUCTION_MOTOR_EL_P(X) \
+  HK_INDUCTION_MOTOR_P_ELEC_(X)    \
+  X(p, "1", 1, 64, 1)              \
+  HK_INDUCTION_MOTOR_P_BASES_(X)
+#define HK_INDUCTION_MOTOR_EL_D(X)
+HK_MODEL_DECLARE(induction_motor_el, HK_INDUCTION_MOTOR_EL);
 
 /** Electrical derivatives (3.348)-(3.351); x = (i_a, i_b, lambda_a, lambda_b) per-unit. */
 static inline void hk_induction_motor_el_core(const hk_induction_motor *p, const hk_real *x, hk_real u_a,

@@ -4,24 +4,11 @@
 
 #include "hk_plant.h"
 
-/** The mass-spring-damper plant. */
-extern const hk_plant hk_plant_msd;
-
-/** The servo plant: DC motor, gear, elastic shaft, load with LuGre friction, encoder. */
-extern const hk_plant hk_plant_servo;
-/** The induction drive: induction motor on a 50 Hz supply, load with Karnopp friction. */
-extern const hk_plant hk_plant_induction_drive;
-
-/** The valve-controlled hydraulic motor: servo valve, four-way valve, motor, inertia with LuGre. */
-extern const hk_plant hk_plant_valve_motor;
-/** The crane circuit: single-rod cylinder holding a load through a balance valve. */
-extern const hk_plant hk_plant_cylinder_balance;
-/** The inverted pendulum on a cart driven by a DC motor. */
-extern const hk_plant hk_plant_cart_pendulum;
-/** The Furuta pendulum. */
-extern const hk_plant hk_plant_furuta;
-/** The satellite in a circular orbit with the gravity-gradient torque. */
-extern const hk_plant hk_plant_satellite;
+/* Every built-in plant, hk_plant_<name> (plants.def: the one list; each plant's file says what
+ * it is). */
+#define HK_PLANT(n) extern const hk_plant hk_plant_##n;
+#include "plants/plants.def"
+#undef HK_PLANT
 /** The valve_motor's nominal parameters (SI), in each model's table order. */
 extern const double hk_valve_motor_p_sv[4], hk_valve_motor_p_valve[9], hk_valve_motor_p_motor[10],
     hk_valve_motor_p_fric[6];

@@ -1,37 +1,12 @@
 /* ball_beam.c - seed §7.4 / §7.9.4 / §8.2.6 (catalogue §3.4): ball and beam, torque input. */
 #include "rigs/ball_beam.h"
 
-static const hk_var xs[] = {
-    {"theta", "rad", -1, 1, 0, HK_TURN, HK_X_POS},    /* turns, wrapped */
-    {"x", "m", -4, 4, 0, 1, HK_X_POS},                /* per-unit of x_b = L/2 (xscale) */
-    {"theta_dot", "rad/s", -1000, 1000, 0, 1, HK_X_VEL}, /* per-unit of w_b = 1/t_b (xscale) */
-    {"x_dot", "m/s", -1000, 1000, 0, 1, HK_X_VEL},    /* per-unit of v_b = x_b/t_b (xscale) */
-};
-static const hk_var us[] = {
-    {"T", "N m", -1e4, 1e4, 0, 1, HK_X_OTHER},
-};
-static const hk_var ys[] = {
-    {"theta", "rad", -0.5, 0.5, 0, HK_TURN, HK_X_OTHER},
-    {"x", "m", -1e3, 1e3, 0, 1, HK_X_OTHER},
-    {"theta_dot", "rad/s", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"x_dot", "m/s", -1e4, 1e4, 0, 1, HK_X_OTHER},
-};
-/* nominal values [illustrative]: a 0.43 m lab beam with a 1" steel ball (catalogue §3.4 gives
- * no numbers); J_2 = 2 m R^2/5 (7.118) */
-static const hk_var ps[] = {
-    {"J_1", "kg m^2", 1e-6, 1e3, 0.02, 1, HK_X_OTHER},
-    {"m_2", "kg", 1e-4, 1e2, 0.064, 1, HK_X_OTHER},
-    {"R", "m", 1e-4, 1, 0.0127, 1, HK_X_OTHER},
-    {"J_2", "kg m^2", 0, 1e2, 0.4 * 0.064 * 0.0127 * 0.0127, 1, HK_X_OTHER},
-    {"g", "m/s^2", 0.01, 100, 9.81, 1, HK_X_OTHER},
-    {"L", "m", 0.01, 10, 0.43, 1, HK_X_OTHER},
-    {"B_1", "N m s/rad", 0, 1e3, 0, 1, HK_X_OTHER},
-};
-static const char *const dn[] = {"theta_rev"};
+HK_MODEL_TABLES(ball_beam, HK_BALL_BEAM);
 
 static hk_status init(void *inst, const double *p, hk_msg *msg) {
   hk_ball_beam *b = inst;
-  double j1 = p[0], m = p[1], r = p[2], j2 = p[3], g = p[4], l = p[5], b1 = p[6];
+  const hk_ball_beam_params *pp = HK_PARAMS(ball_beam, p);
+  double j1 = pp->J_1, m = pp->m_2, r = pp->R, j2 = pp->J_2, g = pp->g, l = pp->L, b1 = pp->B_1;
   if (j2 > m * r * r) {
     hk_msgf(msg, "J_2 = %g kg m^2 exceeds m_2 R^2 = %g: no ball of radius R has more", j2, m * r * r);
     return HK_EINVAL;
@@ -56,13 +31,7 @@ static hk_status init(void *inst, const double *p, hk_msg *msg) {
   return st;
 }
 
-static void outputs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *y) {
-  hk_ball_beam_y(inst, x, d, u, y);
-}
-
-static void derivs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *dx) {
-  hk_ball_beam_dx(inst, x, d, u, dx);
-}
+HK_MODEL_SHIMS(ball_beam)
 
 static void partials(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *fx,
                      hk_real *fu, hk_real *yx, hk_real *yu) {
@@ -125,17 +94,11 @@ static double xscale(const void *inst, int i) {
 }
 
 const hk_model_class hk_ball_beam_class = {
-    .name = "ball_beam",
+    HK_MODEL_BASE(ball_beam, ball_beam),
+    HK_MODEL_FUNCS(ball_beam),
     .section = "§7.4, §7.9.4, §8.2.6 (ch6-13 §3.4)",
     .header = "rigs/ball_beam.h",
-    .cname = "ball_beam",
-    .nx = 4, .nu = 1, .ny = 4, .np = 7, .nd = 1,
-    .x = xs, .u = us, .y = ys, .p = ps,
-    .d_names = dn,
-    .size = sizeof(hk_ball_beam),
     .init = init,
-    .outputs = outputs,
-    .derivs = derivs,
     .partials = partials,
     .update = update,
     .energy = energy,

@@ -61,8 +61,29 @@ typedef struct hk_ball_beam {
   double xb, vb, wb, j1, m, rr, j2, g;   /**< SI bases and parameters (xscale, energy) */
 } hk_ball_beam;
 
-/** The class descriptor. */
-extern const hk_model_class hk_ball_beam_class;
+/* The variables, once (hk_model.h). Nominal parameters [illustrative]: a 0.43 m lab beam with a
+ * 1" steel ball (catalogue §3.4 gives no numbers); J_2 = 2 m R^2/5 (7.118). */
+#define HK_BALL_BEAM_X(X)                                                                   \
+  X(theta, "rad", -1, 1, 0, HK_TURN, HK_X_POS)       /* turns, wrapped */                   \
+  X(x, "m", -4, 4, 0, 1, HK_X_POS)                   /* per-unit of x_b = L/2 (xscale) */   \
+  X(theta_dot, "rad/s", -1000, 1000, 0, 1, HK_X_VEL) /* per-unit of w_b = 1/t_b (xscale) */ \
+  X(x_dot, "m/s", -1000, 1000, 0, 1, HK_X_VEL)       /* per-unit of v_b = x_b/t_b (xscale) */
+#define HK_BALL_BEAM_U(X) X(T, "N m", -1e4, 1e4, 0, 1)
+#define HK_BALL_BEAM_Y(X)                \
+  X(theta, "rad", -0.5, 0.5, 0, HK_TURN) \
+  X(x, "m", -1e3, 1e3, 0, 1)             \
+  X(theta_dot, "rad/s", -1e4, 1e4, 0, 1) \
+  X(x_dot, "m/s", -1e4, 1e4, 0, 1)
+#define HK_BALL_BEAM_P(X)                                 \
+  X(J_1, "kg m^2", 1e-6, 1e3, 0.02)                       \
+  X(m_2, "kg", 1e-4, 1e2, 0.064)                          \
+  X(R, "m", 1e-4, 1, 0.0127)                              \
+  X(J_2, "kg m^2", 0, 1e2, 0.4 * 0.064 * 0.0127 * 0.0127) \
+  X(g, "m/s^2", 0.01, 100, 9.81)                          \
+  X(L, "m", 0.01, 10, 0.43)                               \
+  X(B_1, "N m s/rad", 0, 1e3, 0)
+#define HK_BALL_BEAM_D(X) X(theta_rev)
+HK_MODEL_DECLARE(ball_beam, HK_BALL_BEAM);
 
 /** Outputs (theta, x, theta', x'), uniform signature (hilkit compose). */
 static inline void hk_ball_beam_y(const hk_ball_beam *p, const hk_real *x, const int32_t *d, const hk_real *u,

@@ -33,8 +33,34 @@ typedef struct hk_cart_double_pendulum {
   hk_rig_cart c; /**< first member: the class functions of rig_util.h take the instance as it */
 } hk_cart_double_pendulum;
 
-/** The class descriptor. */
-extern const hk_model_class hk_cart_double_pendulum_class;
+/* The variables, once (hk_model.h). Nominal parameters [illustrative]: see above. */
+#define HK_CART_DOUBLE_PENDULUM_X(X)          \
+  X(x, "m", -1e4, 1e4, 0, 1, HK_X_POS)        \
+  X(th_b, "rad", -1, 1, 0, HK_TURN, HK_X_POS) \
+  X(th_c, "rad", -1, 1, 0, HK_TURN, HK_X_POS) \
+  X(v, "m/s", -1e4, 1e4, 0, 1, HK_X_VEL)      \
+  X(w_b, "rad/s", -1e4, 1e4, 0, 1, HK_X_VEL)  \
+  X(w_c, "rad/s", -1e4, 1e4, 0, 1, HK_X_VEL)  \
+  X(i_a, "A", -1e3, 1e3, 0, 1, HK_X_OTHER) /* per-unit of I_b (xscale) */
+#define HK_CART_DOUBLE_PENDULUM_U(X) HK_RIG_CART_U(X)
+#define HK_CART_DOUBLE_PENDULUM_Y(X)    \
+  X(x, "m", -1e4, 1e4, 0, 1)            \
+  X(th_b, "rad", -0.5, 0.5, 0, HK_TURN) \
+  X(th_c, "rad", -0.5, 0.5, 0, HK_TURN) \
+  X(v, "m/s", -1e4, 1e4, 0, 1)          \
+  X(w_b, "rad/s", -1e4, 1e4, 0, 1)      \
+  X(w_c, "rad/s", -1e4, 1e4, 0, 1)      \
+  X(i_a, "A", -1e4, 1e4, 0, 1)
+#define HK_CART_DOUBLE_PENDULUM_P(X) \
+  HK_RIG_CART_MASS_P(X)              \
+  X(m_b, "kg", 1e-4, 1e4, 0.23)      \
+  X(L_b, "m", 1e-3, 1e2, 0.33)       \
+  X(m_c, "kg", 1e-4, 1e4, 0.1)       \
+  X(L_c, "m", 1e-3, 1e2, 0.15)       \
+  X(g, "m/s^2", 0, 100, 9.81)        \
+  HK_RIG_CART_DRIVE_P(X)
+#define HK_CART_DOUBLE_PENDULUM_D(X) X(th_b_rev) X(th_c_rev)
+HK_MODEL_DECLARE(cart_double_pendulum, HK_CART_DOUBLE_PENDULUM);
 
 /** Outputs (x, th_b, th_c, v, w_b, w_c, i_a), uniform signature (hilkit compose). */
 static inline void hk_cart_double_pendulum_y(const hk_cart_double_pendulum *p, const hk_real *x, const int32_t *d,

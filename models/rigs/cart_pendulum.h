@@ -47,8 +47,28 @@ typedef struct hk_cart_pendulum {
   hk_rig_cart c; /**< first member: the class functions of rig_util.h take the instance as it */
 } hk_cart_pendulum;
 
-/** The class descriptor. */
-extern const hk_model_class hk_cart_pendulum_class;
+/* The variables, once (hk_model.h). Nominal parameters [illustrative]: see above. */
+#define HK_CART_PENDULUM_X(X)               \
+  X(x, "m", -1e4, 1e4, 0, 1, HK_X_POS)      \
+  X(th, "rad", -1, 1, 0, HK_TURN, HK_X_POS) \
+  X(v, "m/s", -1e4, 1e4, 0, 1, HK_X_VEL)    \
+  X(w, "rad/s", -1e4, 1e4, 0, 1, HK_X_VEL)  \
+  X(i_a, "A", -1e3, 1e3, 0, 1, HK_X_OTHER) /* per-unit of I_b (xscale) */
+#define HK_CART_PENDULUM_U(X) HK_RIG_CART_U(X)
+#define HK_CART_PENDULUM_Y(X)         \
+  X(x, "m", -1e4, 1e4, 0, 1)          \
+  X(th, "rad", -0.5, 0.5, 0, HK_TURN) \
+  X(v, "m/s", -1e4, 1e4, 0, 1)        \
+  X(w, "rad/s", -1e4, 1e4, 0, 1)      \
+  X(i_a, "A", -1e4, 1e4, 0, 1)
+#define HK_CART_PENDULUM_P(X)   \
+  HK_RIG_CART_MASS_P(X)         \
+  X(m_b, "kg", 1e-4, 1e4, 0.23) \
+  X(L_b, "m", 1e-3, 1e2, 0.33)  \
+  X(g, "m/s^2", 0, 100, 9.81)   \
+  HK_RIG_CART_DRIVE_P(X)
+#define HK_CART_PENDULUM_D(X) X(th_rev)
+HK_MODEL_DECLARE(cart_pendulum, HK_CART_PENDULUM);
 
 /** Outputs (x, th, v, w, i_a), uniform signature (hilkit compose). */
 static inline void hk_cart_pendulum_y(const hk_cart_pendulum *p, const hk_real *x, const int32_t *d,

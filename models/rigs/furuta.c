@@ -1,42 +1,12 @@
 /* furuta.c - seed §7.6 (catalogue §3.6): Furuta pendulum with its DC motor. */
 #include "rigs/furuta.h"
 
-static const hk_var xs[] = {
-    {"th1", "rad", -1, 1, 0, HK_TURN, HK_X_POS},
-    {"th2", "rad", -1, 1, 0, HK_TURN, HK_X_POS},
-    {"w1", "rad/s", -1e4, 1e4, 0, 1, HK_X_VEL},
-    {"w2", "rad/s", -1e4, 1e4, 0, 1, HK_X_VEL},
-    {"i_a", "A", -1e3, 1e3, 0, 1, HK_X_OTHER}, /* per-unit of I_b (xscale) */
-};
-static const hk_var us[] = {
-    {"u_a", "V", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"T_d", "N m", -1e4, 1e4, 0, 1, HK_X_OTHER},
-};
-static const hk_var ys[] = {
-    {"th1", "rad", -0.5, 0.5, 0, HK_TURN, HK_X_OTHER},
-    {"th2", "rad", -0.5, 0.5, 0, HK_TURN, HK_X_OTHER},
-    {"w1", "rad/s", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"w2", "rad/s", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"i_a", "A", -1e4, 1e4, 0, 1, HK_X_OTHER},
-};
-/* nominal values [illustrative]: see the header */
-static const hk_var ps[] = {
-    {"J1", "kg m^2", 1e-9, 1e3, 6e-5, 1, HK_X_OTHER},
-    {"m", "kg", 1e-5, 1e3, 0.024, 1, HK_X_OTHER},
-    {"L1", "m", 0, 10, 0.085, 1, HK_X_OTHER},
-    {"L2", "m", 1e-3, 10, 0.129, 1, HK_X_OTHER},
-    {"g", "m/s^2", 0, 100, 9.81, 1, HK_X_OTHER},
-    {"K", "N m/A", 1e-9, 1e3, 0.042, 1, HK_X_OTHER},
-    {"R_a", "ohm", 1e-4, 1e6, 8.4, 1, HK_X_OTHER},
-    {"L_a", "H", 1e-9, 1e3, 1.16e-3, 1, HK_X_OTHER},
-    {"b1", "N m s/rad", 0, 1e3, 1e-5, 1, HK_X_OTHER},
-    {"U_n", "V", 1e-3, 1e6, 20.0, 1, HK_X_OTHER},
-};
-static const char *const dn[] = {"th1_rev", "th2_rev"};
+HK_MODEL_TABLES(furuta, HK_FURUTA);
 
 static hk_status init(void *inst, const double *p, hk_msg *msg) {
   hk_furuta *f = inst;
-  double j1 = p[0], m = p[1], l1 = p[2], l2 = p[3], g = p[4], ns = HK_FURUTA_NS;
+  const hk_furuta_params *pp = HK_PARAMS(furuta, p);
+  double j1 = pp->J1, m = pp->m, l1 = pp->L1, l2 = pp->L2, g = pp->g, ns = HK_FURUTA_NS;
   hk_status st = hk_coef_check(&f->c_th, 1 / HK_TURN, "1/(2 pi)", msg);
   if (st == HK_OK) st = hk_coef_check(&f->a_j, (j1 + m * l1 * l1) / j1 / ns, "(J1 + m L1^2)/(16 J1)", msg);
   if (st == HK_OK) st = hk_coef_check(&f->b_j, m * l1 * l2 / j1 / ns, "m L1 L2/(16 J1)", msg);
@@ -44,21 +14,15 @@ static hk_status init(void *inst, const double *p, hk_msg *msg) {
   if (st == HK_OK) st = hk_coef_check(&f->rho, m * (l1 * l1 + l2 * l2) / j1, "m (L1^2 + L2^2)/J1", msg);
   if (st == HK_OK) st = hk_coef_check(&f->g_l, g / l2, "g/L2", msg);
   if (st == HK_OK) st = hk_coef_check(&f->l12, l1 / l2, "L1/L2", msg);
-  if (st == HK_OK) st = hk_coef_check(&f->c_i, p[5] * (p[9] / p[6]) / j1 / ns, "K U_n/(R_a 16 J1)", msg);
-  if (st == HK_OK) st = hk_coef_check(&f->c_b, p[8] / j1 / ns, "b1/(16 J1)", msg);
+  if (st == HK_OK) st = hk_coef_check(&f->c_i, pp->K * (pp->U_n / pp->R_a) / j1 / ns, "K U_n/(R_a 16 J1)", msg);
+  if (st == HK_OK) st = hk_coef_check(&f->c_b, pp->b1 / j1 / ns, "b1/(16 J1)", msg);
   if (st == HK_OK) st = hk_coef_check(&f->c_t, 1 / j1 / ns, "1/(16 J1)", msg);
-  if (st == HK_OK) st = hk_rig_arm_init(&f->a, p[6], p[7], p[5], p[9], msg);
+  if (st == HK_OK) st = hk_rig_arm_init(&f->a, pp->R_a, pp->L_a, pp->K, pp->U_n, msg);
   f->j1 = j1, f->m = m, f->l1 = l1, f->l2 = l2, f->g = g;
   return st;
 }
 
-static void outputs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *y) {
-  hk_furuta_y(inst, x, d, u, y);
-}
-
-static void derivs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *dx) {
-  hk_furuta_dx(inst, x, d, u, dx);
-}
+HK_MODEL_SHIMS(furuta)
 
 /* d/dz of n/D times 16 given dn/dz and dD/dz */
 static hk_real dq(hk_real dnum, hk_real q, hk_real dd, hk_real den) {
@@ -136,17 +100,11 @@ static double xscale(const void *inst, int i) {
 }
 
 const hk_model_class hk_furuta_class = {
-    .name = "furuta",
+    HK_MODEL_BASE(furuta, furuta),
+    HK_MODEL_FUNCS(furuta),
     .section = "§7.6 (ch6-13 §3.6)",
     .header = "rigs/furuta.h",
-    .cname = "furuta",
-    .nx = 5, .nu = 2, .ny = 5, .np = 10, .nd = 2,
-    .x = xs, .u = us, .y = ys, .p = ps,
-    .d_names = dn,
-    .size = sizeof(hk_furuta),
     .init = init,
-    .outputs = outputs,
-    .derivs = derivs,
     .partials = partials,
     .update = update,
     .energy = energy,

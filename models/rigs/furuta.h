@@ -63,8 +63,35 @@ typedef struct hk_furuta {
   double j1, m, l1, l2, g; /**< SI, for the energy */
 } hk_furuta;
 
-/** The class descriptor. */
-extern const hk_model_class hk_furuta_class;
+/* The variables, once (hk_model.h). Nominal parameters [illustrative]: see above. */
+#define HK_FURUTA_X(X)                       \
+  X(th1, "rad", -1, 1, 0, HK_TURN, HK_X_POS) \
+  X(th2, "rad", -1, 1, 0, HK_TURN, HK_X_POS) \
+  X(w1, "rad/s", -1e4, 1e4, 0, 1, HK_X_VEL)  \
+  X(w2, "rad/s", -1e4, 1e4, 0, 1, HK_X_VEL)  \
+  X(i_a, "A", -1e3, 1e3, 0, 1, HK_X_OTHER) /* per-unit of I_b (xscale) */
+#define HK_FURUTA_U(X)         \
+  X(u_a, "V", -1e4, 1e4, 0, 1) \
+  X(T_d, "N m", -1e4, 1e4, 0, 1)
+#define HK_FURUTA_Y(X)                 \
+  X(th1, "rad", -0.5, 0.5, 0, HK_TURN) \
+  X(th2, "rad", -0.5, 0.5, 0, HK_TURN) \
+  X(w1, "rad/s", -1e4, 1e4, 0, 1)      \
+  X(w2, "rad/s", -1e4, 1e4, 0, 1)      \
+  X(i_a, "A", -1e4, 1e4, 0, 1)
+#define HK_FURUTA_P(X)             \
+  X(J1, "kg m^2", 1e-9, 1e3, 6e-5) \
+  X(m, "kg", 1e-5, 1e3, 0.024)     \
+  X(L1, "m", 0, 10, 0.085)         \
+  X(L2, "m", 1e-3, 10, 0.129)      \
+  X(g, "m/s^2", 0, 100, 9.81)      \
+  X(K, "N m/A", 1e-9, 1e3, 0.042)  \
+  X(R_a, "ohm", 1e-4, 1e6, 8.4)    \
+  X(L_a, "H", 1e-9, 1e3, 1.16e-3)  \
+  X(b1, "N m s/rad", 0, 1e3, 1e-5) \
+  X(U_n, "V", 1e-3, 1e6, 20.0)
+#define HK_FURUTA_D(X) X(th1_rev) X(th2_rev)
+HK_MODEL_DECLARE(furuta, HK_FURUTA);
 
 /** Intermediate terms (internal): s, c of th2, phi, f/16, D. */
 static inline void hk_furuta_terms(const hk_furuta *p, const hk_real *x, const hk_real *u, hk_real *s, hk_real *c,

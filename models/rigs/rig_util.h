@@ -240,21 +240,29 @@ static inline double hk_rig_cart_xscale(const hk_rig_cart *c, int i) {
   return i == 2 * c->n + 2 ? c->a.ib : 1.0;
 }
 
-/* ---- metadata rows the carts share ------------------------------------------------------ */
+/* ---- list fragments the carts share (hk_model.h's X-macro columns) ---------------------- */
 
 /** Inputs of a cart: u_a [V], F_d [N]. */
-#define HK_RIG_CART_INPUTS                                                                              \
-  {"u_a", "V", -1e4, 1e4, 0, 1, HK_X_OTHER}, {"F_d", "N", -1e4, 1e4, 0, 1, HK_X_OTHER}
+#define HK_RIG_CART_U(X)       \
+  X(u_a, "V", -1e4, 1e4, 0, 1) \
+  X(F_d, "N", -1e4, 1e4, 0, 1)
 
 /** Drive parameters after g (nominal [illustrative]: the cart_pendulum.h rig). */
-#define HK_RIG_CART_DRIVE_PARAMS                                                                        \
-  {"r", "m", 1e-4, 10, 6.35e-3, 1, HK_X_OTHER}, {"J_m", "kg m^2", 0, 1e3, 5.4e-6, 1, HK_X_OTHER},       \
-      {"K", "N m/A", 1e-9, 1e3, 0.0285, 1, HK_X_OTHER}, {"R_a", "ohm", 1e-4, 1e6, 2.6, 1, HK_X_OTHER},  \
-      {"L_a", "H", 1e-9, 1e3, 1.8e-4, 1, HK_X_OTHER}, {"b", "N s/m", 0, 1e6, 5.4, 1, HK_X_OTHER},       \
-      {"U_n", "V", 1e-3, 1e6, 24.0, 1, HK_X_OTHER}
+#define HK_RIG_CART_DRIVE_P(X)     \
+  X(r, "m", 1e-4, 10, 6.35e-3)     \
+  X(J_m, "kg m^2", 0, 1e3, 5.4e-6) \
+  X(K, "N m/A", 1e-9, 1e3, 0.0285) \
+  X(R_a, "ohm", 1e-4, 1e6, 2.6)    \
+  X(L_a, "H", 1e-9, 1e3, 1.8e-4)   \
+  X(b, "N s/m", 0, 1e6, 5.4)       \
+  X(U_n, "V", 1e-3, 1e6, 24.0)
 
-/** The cart's first parameters: m_v [kg], then one pendulum's mass and length. */
-#define HK_RIG_CART_MASS_PARAM {"m_v", "kg", 1e-3, 1e4, 0.94, 1, HK_X_OTHER}
+/** The cart's first parameter: m_v [kg] (then the pendula's masses and lengths). */
+#define HK_RIG_CART_MASS_P(X) X(m_v, "kg", 1e-3, 1e4, 0.94)
+
+/** hk_rig_cart_init's drive arguments (g, r, J_m, K, R_a, L_a, b, U_n) from a parameter struct whose
+ *  list has g followed by HK_RIG_CART_DRIVE_P. */
+#define HK_RIG_CART_DRIVE_ARGS(pp) (pp)->g, (pp)->r, (pp)->J_m, (pp)->K, (pp)->R_a, (pp)->L_a, (pp)->b, (pp)->U_n
 
 /* ---- class functions of a model whose instance begins with an hk_rig_cart -------------- */
 

@@ -2,39 +2,12 @@
  * closed form and recursive Newton-Euler. */
 #include "rigs/two_link.h"
 
-static const hk_var xs[] = {
-    {"q_1", "rad", -1, 1, -0.25, HK_TURN, HK_X_POS}, /* turns, wrapped; nominal: hanging down */
-    {"q_2", "rad", -1, 1, 0, HK_TURN, HK_X_POS},
-    {"q_1_dot", "rad/s", -1000, 1000, 0, 1, HK_X_VEL},
-    {"q_2_dot", "rad/s", -1000, 1000, 0, 1, HK_X_VEL},
-};
-static const hk_var us[] = {
-    {"tau_1", "N m", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"tau_2", "N m", -1e4, 1e4, 0, 1, HK_X_OTHER},
-};
-static const hk_var ys[] = {
-    {"q_1", "rad", -0.5, 0.5, 0, HK_TURN, HK_X_OTHER},
-    {"q_2", "rad", -0.5, 0.5, 0, HK_TURN, HK_X_OTHER},
-    {"q_1_dot", "rad/s", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"q_2_dot", "rad/s", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"x_t", "m", -1e3, 1e3, 0, 1, HK_X_OTHER},
-    {"y_t", "m", -1e3, 1e3, 0, 1, HK_X_OTHER},
-};
-/* nominal values [illustrative]: uniform links, I = m L^2/12 about the mass centre */
-static const hk_var ps[] = {
-    {"m_1", "kg", 0, 1e3, 1.0, 1, HK_X_OTHER},
-    {"m_2", "kg", 0, 1e3, 0.6, 1, HK_X_OTHER},
-    {"L_1", "m", 1e-3, 100, 0.3, 1, HK_X_OTHER},
-    {"L_2", "m", 1e-3, 100, 0.25, 1, HK_X_OTHER},
-    {"L_c1", "m", 0, 100, 0.15, 1, HK_X_OTHER},
-    {"L_c2", "m", 0, 100, 0.125, 1, HK_X_OTHER},
-    {"I_1z", "kg m^2", 0, 1e3, 1.0 * 0.3 * 0.3 / 12, 1, HK_X_OTHER},
-    {"I_2z", "kg m^2", 0, 1e3, 0.6 * 0.25 * 0.25 / 12, 1, HK_X_OTHER},
-    {"g", "m/s^2", 0, 100, 9.81, 1, HK_X_OTHER},
-    {"b_1", "N m s/rad", 0, 1e3, 0, 1, HK_X_OTHER},
-    {"b_2", "N m s/rad", 0, 1e3, 0, 1, HK_X_OTHER},
-};
-static const char *const dn[] = {"q_1_rev", "q_2_rev"};
+HK_MODEL_TABLES(two_link, HK_TWO_LINK);
+HK_MODEL_TABLES(two_link_rne, HK_TWO_LINK_RNE);
+/* one init reads both classes' parameters as two_link's */
+HK_STATIC_ASSERT_(sizeof(hk_two_link_params) == sizeof(hk_two_link_rne_params) &&
+                      HK_IX(two_link, p, b_2) == HK_IX(two_link_rne, p, b_2),
+                  "two_link_rne: parameters laid out as two_link's");
 
 /* one DH link of the planar chain (alpha = 0, d = 0), per-unit */
 static hk_status link_init(hk_rne_link *l, double len, double lc, double m, double iz, double lb, double mb,
@@ -54,7 +27,9 @@ static hk_status link_init(hk_rne_link *l, double len, double lc, double m, doub
 
 static hk_status init(void *inst, const double *p, hk_msg *msg) {
   hk_two_link *t = inst;
-  double m1 = p[0], m2 = p[1], l1 = p[2], l2 = p[3], lc1 = p[4], lc2 = p[5], i1 = p[6], i2 = p[7], g = p[8];
+  const hk_two_link_params *pp = HK_PARAMS(two_link, p);
+  double m1 = pp->m_1, m2 = pp->m_2, l1 = pp->L_1, l2 = pp->L_2, lc1 = pp->L_c1, lc2 = pp->L_c2, i1 = pp->I_1z,
+         i2 = pp->I_2z, g = pp->g;
   double a1 = i1 + i2 + m1 * lc1 * lc1 + m2 * (l1 * l1 + lc2 * lc2), a2 = m2 * l1 * lc2, a3 = i2 + m2 * lc2 * lc2;
   if (!(a3 > 0)) {
     hk_msgf(msg, "m_2 = %g, L_c2 = %g, I_2z = %g: link 2 has no inertia about its joint (M singular)", m2, lc2,
@@ -85,8 +60,8 @@ static hk_status init(void *inst, const double *p, hk_msg *msg) {
   if (st == HK_OK) st = hk_coef_check(&t->g1, g1 / jb, "G_1/J_b = (m_1 L_c1 + m_2 L_1) g/J_b", msg);
   if (st == HK_OK) st = hk_coef_check(&t->g2, g2 / jb, "G_2/J_b = m_2 L_c2 g/J_b", msg);
   if (st == HK_OK) st = hk_coef_check(&t->c_tau, 1 / jb, "1/J_b", msg);
-  if (st == HK_OK) st = hk_coef_check(&t->b1, p[9] / jb, "b_1/J_b", msg);
-  if (st == HK_OK) st = hk_coef_check(&t->b2, p[10] / jb, "b_2/J_b", msg);
+  if (st == HK_OK) st = hk_coef_check(&t->b1, pp->b_1 / jb, "b_1/J_b", msg);
+  if (st == HK_OK) st = hk_coef_check(&t->b2, pp->b_2 / jb, "b_2/J_b", msg);
   if (st == HK_OK) st = hk_coef_check(&t->g0, g / lb, "g/L_1", msg);
   if (st == HK_OK) st = hk_coef_check(&t->l1, l1, "L_1", msg);
   if (st == HK_OK) st = hk_coef_check(&t->l2, l2, "L_2", msg);
@@ -95,17 +70,8 @@ static hk_status init(void *inst, const double *p, hk_msg *msg) {
   return st;
 }
 
-static void outputs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *y) {
-  hk_two_link_y(inst, x, d, u, y);
-}
-
-static void derivs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *dx) {
-  hk_two_link_dx(inst, x, d, u, dx);
-}
-
-static void derivs_rne(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *dx) {
-  hk_two_link_rne_dx(inst, x, d, u, dx);
-}
+HK_MODEL_SHIMS(two_link)
+HK_MODEL_SHIMS(two_link_rne)
 
 /* d q''/dz = M^-1 (dr/dz - dM/dz q'') from the closed form (both classes: the same dynamics) */
 static void partials(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *fx,
@@ -174,34 +140,22 @@ static double energy(const void *inst, const hk_real *x, const int32_t *d) {
 }
 
 const hk_model_class hk_two_link_class = {
-    .name = "two_link",
+    HK_MODEL_BASE(two_link, two_link),
+    HK_MODEL_FUNCS(two_link),
     .section = "§7.9.7, §8.2.10 (ch6-13 §3.7-§3.8)",
     .header = "rigs/two_link.h",
-    .cname = "two_link",
-    .nx = 4, .nu = 2, .ny = 6, .np = 11, .nd = 2,
-    .x = xs, .u = us, .y = ys, .p = ps,
-    .d_names = dn,
-    .size = sizeof(hk_two_link),
     .init = init,
-    .outputs = outputs,
-    .derivs = derivs,
     .partials = partials,
     .update = update,
     .energy = energy,
 };
 
 const hk_model_class hk_two_link_rne_class = {
-    .name = "two_link_rne",
+    HK_MODEL_BASE(two_link_rne, two_link_rne),
+    HK_MODEL_FUNCS(two_link_rne),
     .section = "§7.10 (ch6-13 §3.9)",
     .header = "rigs/two_link.h",
-    .cname = "two_link_rne",
-    .nx = 4, .nu = 2, .ny = 6, .np = 11, .nd = 2,
-    .x = xs, .u = us, .y = ys, .p = ps,
-    .d_names = dn,
-    .size = sizeof(hk_two_link),
     .init = init,
-    .outputs = outputs,
-    .derivs = derivs_rne,
     .partials = partials,
     .update = update,
     .energy = energy,

@@ -84,10 +84,47 @@ typedef struct hk_two_link {
 /** The RNE form shares the instance type. */
 typedef hk_two_link hk_two_link_rne;
 
+/* The variables, once (hk_model.h). Nominal parameters [illustrative]: uniform links,
+ * I = m L^2/12 about the mass centre. */
+#define HK_TWO_LINK_X(X)                                                                     \
+  X(q_1, "rad", -1, 1, -0.25, HK_TURN, HK_X_POS) /* turns, wrapped; nominal: hanging down */ \
+  X(q_2, "rad", -1, 1, 0, HK_TURN, HK_X_POS)                                                 \
+  X(q_1_dot, "rad/s", -1000, 1000, 0, 1, HK_X_VEL)                                           \
+  X(q_2_dot, "rad/s", -1000, 1000, 0, 1, HK_X_VEL)
+#define HK_TWO_LINK_U(X)           \
+  X(tau_1, "N m", -1e4, 1e4, 0, 1) \
+  X(tau_2, "N m", -1e4, 1e4, 0, 1)
+#define HK_TWO_LINK_Y(X)               \
+  X(q_1, "rad", -0.5, 0.5, 0, HK_TURN) \
+  X(q_2, "rad", -0.5, 0.5, 0, HK_TURN) \
+  X(q_1_dot, "rad/s", -1e4, 1e4, 0, 1) \
+  X(q_2_dot, "rad/s", -1e4, 1e4, 0, 1) \
+  X(x_t, "m", -1e3, 1e3, 0, 1)         \
+  X(y_t, "m", -1e3, 1e3, 0, 1)
+#define HK_TWO_LINK_P(X)                            \
+  X(m_1, "kg", 0, 1e3, 1.0)                         \
+  X(m_2, "kg", 0, 1e3, 0.6)                         \
+  X(L_1, "m", 1e-3, 100, 0.3)                       \
+  X(L_2, "m", 1e-3, 100, 0.25)                      \
+  X(L_c1, "m", 0, 100, 0.15)                        \
+  X(L_c2, "m", 0, 100, 0.125)                       \
+  X(I_1z, "kg m^2", 0, 1e3, 1.0 * 0.3 * 0.3 / 12)   \
+  X(I_2z, "kg m^2", 0, 1e3, 0.6 * 0.25 * 0.25 / 12) \
+  X(g, "m/s^2", 0, 100, 9.81)                       \
+  X(b_1, "N m s/rad", 0, 1e3, 0)                    \
+  X(b_2, "N m s/rad", 0, 1e3, 0)
+#define HK_TWO_LINK_D(X) X(q_1_rev) X(q_2_rev)
 /** The closed-form class. */
-extern const hk_model_class hk_two_link_class;
+HK_MODEL_DECLARE(two_link, HK_TWO_LINK);
+
+/* The RNE class: the same variables. */
+#define HK_TWO_LINK_RNE_X(X) HK_TWO_LINK_X(X)
+#define HK_TWO_LINK_RNE_U(X) HK_TWO_LINK_U(X)
+#define HK_TWO_LINK_RNE_Y(X) HK_TWO_LINK_Y(X)
+#define HK_TWO_LINK_RNE_P(X) HK_TWO_LINK_P(X)
+#define HK_TWO_LINK_RNE_D(X) HK_TWO_LINK_D(X)
 /** The recursive Newton-Euler / Walker-Orin class. */
-extern const hk_model_class hk_two_link_rne_class;
+HK_MODEL_DECLARE(two_link_rne, HK_TWO_LINK_RNE);
 
 /** 2 pi: q [turns] to radians. */
 #define HK_TWO_LINK_TURN HK_R(6.283185307179586)

@@ -3,20 +3,7 @@
 
 #include "model_util.h"
 
-static const hk_var us[] = {{"theta", "rad", -0.5, 0.5, 0, HK_TURN, HK_X_OTHER}};
-static const hk_var ys[] = {
-    {"theta_q", "rad", -0.5, 0.5, 0, HK_TURN, HK_X_OTHER},
-    {"w_q", "rad/s", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"count", "count", -2147483648.0, 2147483647.0, 0, 1, HK_X_OTHER},
-    {"index", "1", 0, 1, 0, 1, HK_X_OTHER},
-};
-/* nominal: a 1024-line encoder in x4 decoding, a 16-bit timer, 1 ms speed loop */
-static const hk_var ps[] = {
-    {"CPR", "count", 4, 16777216.0, 4096, 1, HK_X_OTHER},
-    {"bits", "bit", 2, 32, 16, 1, HK_X_OTHER},
-    {"T_s", "s", 1e-7, 10, 1e-3, 1, HK_X_OTHER},
-};
-static const char *const ds[HK_ENC_ND] = {"valid", "rev", "cell", "q_in", "reg", "tick", "acc", "dN", "index"};
+HK_MODEL_TABLES(encoder, HK_ENCODER);
 
 /* the speed quantum, held to 0.1 % (a coarser one would bias every speed reading) */
 static hk_status set_kw(hk_encoder *m, double t_s, hk_msg *msg) {
@@ -32,21 +19,22 @@ static hk_status set_kw(hk_encoder *m, double t_s, hk_msg *msg) {
 
 static hk_status init(void *inst, const double *p, hk_msg *msg) {
   hk_encoder *m = inst;
-  if (!hk_is_whole(p[0])) {
-    hk_msgf(msg, "parameter CPR = %.17g: the counts per revolution must be a whole number", p[0]);
+  const hk_encoder_params *pp = HK_PARAMS(encoder, p);
+  if (!hk_is_whole(pp->CPR)) {
+    hk_msgf(msg, "parameter CPR = %.17g: the counts per revolution must be a whole number", pp->CPR);
     return HK_EINVAL;
   }
-  if (!hk_is_whole(p[1])) {
-    hk_msgf(msg, "parameter bits = %.17g: the counter width must be a whole number of bits", p[1]);
+  if (!hk_is_whole(pp->bits)) {
+    hk_msgf(msg, "parameter bits = %.17g: the counter width must be a whole number of bits", pp->bits);
     return HK_EINVAL;
   }
-  m->n_cpr = (int32_t)p[0];
-  m->bits = (int32_t)p[1];
+  m->n_cpr = (int32_t)pp->CPR;
+  m->bits = (int32_t)pp->bits;
   m->ybits = m->bits < HK_ENC_YBITS ? m->bits : HK_ENC_YBITS;
   m->n_s = 1;
-  m->t_s = p[2];
-  hk_status st = hk_coef_check(&m->cpr, p[0], "CPR", msg);
-  if (st == HK_OK) st = set_kw(m, p[2], msg);
+  m->t_s = pp->T_s;
+  hk_status st = hk_coef_check(&m->cpr, pp->CPR, "CPR", msg);
+  if (st == HK_OK) st = set_kw(m, pp->T_s, msg);
   return st;
 }
 
@@ -63,9 +51,7 @@ static hk_status set_step(void *inst, double h, hk_msg *msg) {
   return set_kw(m, n * h, msg);
 }
 
-static void outputs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *y) {
-  hk_encoder_y(inst, x, d, u, y);
-}
+HK_MODEL_Y_SHIM(encoder)
 
 /* the register wraps like hardware: add in uint32 (modulo 2^32), keep the low `bits` */
 static int32_t reg_add(const hk_encoder *m, int32_t reg, int32_t dq) {
@@ -124,16 +110,11 @@ static void partials(const void *inst, const hk_real *x, const int32_t *d, const
 }
 
 const hk_model_class hk_encoder_class = {
-    .name = "encoder",
+    HK_MODEL_BASE(encoder, encoder),
+    .outputs = hk_encoder_outputs_,
     .section = "test-bench sensor (angle in turns: catalogue §0.2 item 7)",
     .header = "sensors/encoder.h",
-    .cname = "encoder",
-    .nx = 0, .nu = 1, .ny = 4, .np = 3, .nd = HK_ENC_ND,
-    .u = us, .y = ys, .p = ps,
-    .d_names = ds,
-    .size = sizeof(hk_encoder),
     .init = init,
-    .outputs = outputs,
     .partials = partials,
     .update = update,
     .set_step = set_step,

@@ -60,18 +60,44 @@
 #include "hk_model.h"
 #include "sensors/sensor_util.h"
 
-/** Indices of the encoder's discrete states. */
+/* The variables, once (hk_model.h): no continuous state; input theta; outputs theta_q, w_q, count, index;
+ * parameters CPR, bits, T_s (nominal: a 1024-line encoder in x4 decoding, a 16-bit timer, 1 ms speed loop); the
+ * discrete states, in d[] order. */
+#define HK_ENCODER_X(X)
+#define HK_ENCODER_U(X) X(theta, "rad", -0.5, 0.5, 0, HK_TURN)
+#define HK_ENCODER_Y(X)                                \
+  X(theta_q, "rad", -0.5, 0.5, 0, HK_TURN)             \
+  X(w_q, "rad/s", -1e4, 1e4, 0, 1)                     \
+  X(count, "count", -2147483648.0, 2147483647.0, 0, 1) \
+  X(index, "1", 0, 1, 0, 1)
+#define HK_ENCODER_P(X)                \
+  X(CPR, "count", 4, 16777216.0, 4096) \
+  X(bits, "bit", 2, 32, 16)            \
+  X(T_s, "s", 1e-7, 10, 1e-3)
+#define HK_ENCODER_D(X)                                                           \
+  X(valid) /* 0 until the first update, then 1 */                                 \
+  X(rev)   /* floor(N/CPR): whole turns of the count */                           \
+  X(cell)  /* N mod CPR, in [0, CPR) */                                           \
+  X(q_in)  /* floor(theta CPR) of the last input (wrap detection) */              \
+  X(reg)   /* the counter register, `bits` wide, sign-extended */                 \
+  X(tick)  /* steps since the last speed sample */                                \
+  X(acc)   /* counts since the last speed sample */                               \
+  X(dN)    /* counts over the last complete sample period */                      \
+  X(index) /* 1: the last update found the shaft in or crossing the index cell */
+HK_MODEL_DECLARE(encoder, HK_ENCODER);
+
+/** Indices of the encoder's discrete states (HK_ENCODER_D). */
 enum {
-  HK_ENC_VALID = 0, /**< 0 until the first update, then 1 */
-  HK_ENC_REV = 1,   /**< floor(N/CPR): whole turns of the count */
-  HK_ENC_CELL = 2,  /**< N mod CPR, in [0, CPR) */
-  HK_ENC_QIN = 3,   /**< floor(theta CPR) of the last input (wrap detection) */
-  HK_ENC_REG = 4,   /**< the counter register, `bits` wide, sign-extended */
-  HK_ENC_TICK = 5,  /**< steps since the last speed sample */
-  HK_ENC_ACC = 6,   /**< counts since the last speed sample */
-  HK_ENC_DN = 7,    /**< counts over the last complete sample period */
-  HK_ENC_IDX = 8,   /**< 1: the last update found the shaft in or crossing the index cell */
-  HK_ENC_ND = 9
+  HK_ENC_VALID = HK_IX(encoder, d, valid),
+  HK_ENC_REV = HK_IX(encoder, d, rev),
+  HK_ENC_CELL = HK_IX(encoder, d, cell),
+  HK_ENC_QIN = HK_IX(encoder, d, q_in),
+  HK_ENC_REG = HK_IX(encoder, d, reg),
+  HK_ENC_TICK = HK_IX(encoder, d, tick),
+  HK_ENC_ACC = HK_IX(encoder, d, acc),
+  HK_ENC_DN = HK_IX(encoder, d, dN),
+  HK_ENC_IDX = HK_IX(encoder, d, index),
+  HK_ENC_ND = HK_NV(encoder, d)
 };
 
 /** Exact integer range of the count output in this build (bits, sign included). */
@@ -91,9 +117,6 @@ typedef struct hk_encoder {
   int32_t bits, ybits; /* register width; width of the count output in this build */
   double t_s;         /* SI, for set_step */
 } hk_encoder;
-
-/** The class descriptor. */
-extern const hk_model_class hk_encoder_class;
 
 /** The full count N = rev CPR + cell (diagnostics and tests). */
 static inline int64_t hk_encoder_total(const hk_encoder *p, const int32_t *d) {

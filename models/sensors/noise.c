@@ -3,36 +3,27 @@
 
 #include "model_util.h"
 
-/* parameters: the same for every unit except sigma's unit */
-#define NOISE_PARAMS(unit)                                        \
-  {                                                               \
-    {"sigma", unit, 0, 1e4, 0.01, 1, HK_X_OTHER},                 \
-    {"seed", "1", 0, 4294967295.0, 1, 1, HK_X_OTHER},             \
-    {"dist", "1", 0, 1, 0, 1, HK_X_OTHER},                        \
-    {"hold", "step", 1, 1e6, 1, 1, HK_X_OTHER},                   \
-  }
-
-static const char *const ds[] = {"state", "n", "tick"};
 static const uint32_t ft[] = {1u}; /* y_m feeds through from y */
 
 static hk_status init(void *inst, const double *p, hk_msg *msg) {
   hk_noise *m = inst;
-  if (!hk_is_whole(p[1])) {
-    hk_msgf(msg, "parameter seed = %.17g: the seed must be a whole number in [0, 2^32 - 1]", p[1]);
+  const hk_noise_params *pp = HK_PARAMS(noise, p); /* every noise class's layout (checked below) */
+  if (!hk_is_whole(pp->seed)) {
+    hk_msgf(msg, "parameter seed = %.17g: the seed must be a whole number in [0, 2^32 - 1]", pp->seed);
     return HK_EINVAL;
   }
-  if (!hk_is_whole(p[2])) {
-    hk_msgf(msg, "parameter dist = %.17g: 0 (Gaussian, Irwin-Hall 12) or 1 (uniform)", p[2]);
+  if (!hk_is_whole(pp->dist)) {
+    hk_msgf(msg, "parameter dist = %.17g: 0 (Gaussian, Irwin-Hall 12) or 1 (uniform)", pp->dist);
     return HK_EINVAL;
   }
-  if (!hk_is_whole(p[3])) {
-    hk_msgf(msg, "parameter hold = %.17g: a whole number of steps", p[3]);
+  if (!hk_is_whole(pp->hold)) {
+    hk_msgf(msg, "parameter hold = %.17g: a whole number of steps", pp->hold);
     return HK_EINVAL;
   }
-  m->seed = (uint32_t)p[1];
-  m->dist = (int32_t)p[2];
-  m->hold = (int32_t)p[3];
-  return hk_coef_check(&m->sigma, p[0], "sigma", msg);
+  m->seed = (uint32_t)pp->seed;
+  m->dist = (int32_t)pp->dist;
+  m->hold = (int32_t)pp->hold;
+  return hk_coef_check(&m->sigma, pp->sigma, "sigma", msg);
 }
 
 /* seed, and the first sample: the output at t0 is already noisy */
@@ -45,9 +36,7 @@ static void start(const void *inst, hk_real *x, int32_t *d) {
   d[2] = 0;
 }
 
-static void outputs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *y) {
-  hk_noise_y(inst, x, d, u, y);
-}
+HK_MODEL_Y_SHIM(noise)
 
 static void update(const void *inst, hk_real *x, int32_t *d, const hk_real *u) {
   const hk_noise *m = inst;
@@ -65,33 +54,31 @@ static void partials(const void *inst, const hk_real *x, const int32_t *d, const
   yu[0] = HK_R(1);
 }
 
-/* one class per unit: the tables differ, the functions are shared */
-#define NOISE_CLASS(sym, nm, unit)                                                    \
-  static const hk_var us_##sym[] = {{"y", unit, -1e4, 1e4, 0, 1, HK_X_OTHER}};         \
-  static const hk_var ys_##sym[] = {{"y_m", unit, -1e4, 1e4, 0, 1, HK_X_OTHER}};       \
-  static const hk_var ps_##sym[] = NOISE_PARAMS(unit);                                 \
-  const hk_model_class sym = {                                                         \
-      .name = nm,                                                                      \
-      .section = "test-bench sensor (measurement noise)",                              \
-      .header = "sensors/noise.h",                                                     \
-      .cname = "noise",                                                                \
-      .nx = 0, .nu = 1, .ny = 1, .np = 4, .nd = 3,                                     \
-      .u = us_##sym, .y = ys_##sym, .p = ps_##sym,                                     \
-      .d_names = ds,                                                                   \
-      .feedthrough = ft,                                                               \
-      .size = sizeof(hk_noise),                                                        \
-      .init = init,                                                                    \
-      .start = start,                                                                  \
-      .outputs = outputs,                                                              \
-      .partials = partials,                                                            \
-      .update = update,                                                                \
+/* one class per unit: the tables differ, the functions are shared (init reads every class's p[] as
+ * hk_noise_params: the lists come from one generator, and the layout is checked) */
+#define NOISE_SAME_IX_(nm, f) (HK_IX(nm, p, f) == HK_IX(noise, p, f))
+#define NOISE_CLASS(nm, L)                                                                                \
+  HK_MODEL_TABLES(nm, L);                                                                                 \
+  HK_STATIC_ASSERT_(sizeof(hk_##nm##_params) == sizeof(hk_noise_params) && NOISE_SAME_IX_(nm, sigma) &&   \
+                        NOISE_SAME_IX_(nm, seed) && NOISE_SAME_IX_(nm, dist) && NOISE_SAME_IX_(nm, hold), \
+                    #nm " parameters: the layout of hk_noise_params");                                    \
+  const hk_model_class hk_##nm##_class = {                                                                \
+      HK_MODEL_BASE(nm, noise),                                                                           \
+      .outputs = hk_noise_outputs_,                                                                       \
+      .section = "test-bench sensor (measurement noise)",                                                 \
+      .header = "sensors/noise.h",                                                                        \
+      .feedthrough = ft,                                                                                  \
+      .init = init,                                                                                       \
+      .start = start,                                                                                     \
+      .partials = partials,                                                                               \
+      .update = update,                                                                                   \
   };
 
-NOISE_CLASS(hk_noise_class, "noise", "1")
-NOISE_CLASS(hk_noise_A_class, "noise_A", "A")
-NOISE_CLASS(hk_noise_V_class, "noise_V", "V")
-NOISE_CLASS(hk_noise_rad_s_class, "noise_rad_s", "rad/s")
-NOISE_CLASS(hk_noise_N_m_class, "noise_N_m", "N m")
-NOISE_CLASS(hk_noise_N_class, "noise_N", "N")
-NOISE_CLASS(hk_noise_m_s_class, "noise_m_s", "m/s")
-NOISE_CLASS(hk_noise_m_class, "noise_m", "m")
+NOISE_CLASS(noise, HK_NOISE)
+NOISE_CLASS(noise_A, HK_NOISE_A)
+NOISE_CLASS(noise_V, HK_NOISE_V)
+NOISE_CLASS(noise_rad_s, HK_NOISE_RAD_S)
+NOISE_CLASS(noise_N_m, HK_NOISE_N_M)
+NOISE_CLASS(noise_N, HK_NOISE_N)
+NOISE_CLASS(noise_m_s, HK_NOISE_M_S)
+NOISE_CLASS(noise_m, HK_NOISE_M)

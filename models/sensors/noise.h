@@ -52,15 +52,73 @@ typedef struct hk_noise {
   int32_t dist, hold;
 } hk_noise;
 
-/** The generic class (unit "1") and one per common unit (same implementation). */
-extern const hk_model_class hk_noise_class;
-extern const hk_model_class hk_noise_A_class;     /**< current [A] */
-extern const hk_model_class hk_noise_V_class;     /**< voltage [V] */
-extern const hk_model_class hk_noise_rad_s_class; /**< angular speed [rad/s] */
-extern const hk_model_class hk_noise_N_m_class;   /**< torque [N m] */
-extern const hk_model_class hk_noise_N_class;     /**< force [N] */
-extern const hk_model_class hk_noise_m_s_class;   /**< velocity [m/s] */
-extern const hk_model_class hk_noise_m_class;     /**< position [m] */
+/* The variables, once (hk_model.h), of every noise class: the same lists but for the unit of y, y_m and sigma.
+ * Nominal: sigma 0.01, seed 1, Gaussian, a new sample each step. */
+#define HK_NOISE_LIST_U_(X, unit) X(y, unit, -1e4, 1e4, 0, 1)
+#define HK_NOISE_LIST_Y_(X, unit) X(y_m, unit, -1e4, 1e4, 0, 1)
+#define HK_NOISE_LIST_P_(X, unit)  \
+  X(sigma, unit, 0, 1e4, 0.01)     \
+  X(seed, "1", 0, 4294967295.0, 1) \
+  X(dist, "1", 0, 1, 0)            \
+  X(hold, "step", 1, 1e6, 1)
+#define HK_NOISE_LIST_D_(X) X(state) X(n) X(tick)
+
+/* One class per unit, the same implementation (init reads hk_noise_params). noise: the generic class [1] */
+#define HK_NOISE_X(X)
+#define HK_NOISE_U(X) HK_NOISE_LIST_U_(X, "1")
+#define HK_NOISE_Y(X) HK_NOISE_LIST_Y_(X, "1")
+#define HK_NOISE_P(X) HK_NOISE_LIST_P_(X, "1")
+#define HK_NOISE_D(X) HK_NOISE_LIST_D_(X)
+HK_MODEL_DECLARE(noise, HK_NOISE);
+/* noise_A: current [A] */
+#define HK_NOISE_A_X(X)
+#define HK_NOISE_A_U(X) HK_NOISE_LIST_U_(X, "A")
+#define HK_NOISE_A_Y(X) HK_NOISE_LIST_Y_(X, "A")
+#define HK_NOISE_A_P(X) HK_NOISE_LIST_P_(X, "A")
+#define HK_NOISE_A_D(X) HK_NOISE_LIST_D_(X)
+HK_MODEL_DECLARE(noise_A, HK_NOISE_A);
+/* noise_V: voltage [V] */
+#define HK_NOISE_V_X(X)
+#define HK_NOISE_V_U(X) HK_NOISE_LIST_U_(X, "V")
+#define HK_NOISE_V_Y(X) HK_NOISE_LIST_Y_(X, "V")
+#define HK_NOISE_V_P(X) HK_NOISE_LIST_P_(X, "V")
+#define HK_NOISE_V_D(X) HK_NOISE_LIST_D_(X)
+HK_MODEL_DECLARE(noise_V, HK_NOISE_V);
+/* noise_rad_s: angular speed [rad/s] */
+#define HK_NOISE_RAD_S_X(X)
+#define HK_NOISE_RAD_S_U(X) HK_NOISE_LIST_U_(X, "rad/s")
+#define HK_NOISE_RAD_S_Y(X) HK_NOISE_LIST_Y_(X, "rad/s")
+#define HK_NOISE_RAD_S_P(X) HK_NOISE_LIST_P_(X, "rad/s")
+#define HK_NOISE_RAD_S_D(X) HK_NOISE_LIST_D_(X)
+HK_MODEL_DECLARE(noise_rad_s, HK_NOISE_RAD_S);
+/* noise_N_m: torque [N m] */
+#define HK_NOISE_N_M_X(X)
+#define HK_NOISE_N_M_U(X) HK_NOISE_LIST_U_(X, "N m")
+#define HK_NOISE_N_M_Y(X) HK_NOISE_LIST_Y_(X, "N m")
+#define HK_NOISE_N_M_P(X) HK_NOISE_LIST_P_(X, "N m")
+#define HK_NOISE_N_M_D(X) HK_NOISE_LIST_D_(X)
+HK_MODEL_DECLARE(noise_N_m, HK_NOISE_N_M);
+/* noise_N: force [N] */
+#define HK_NOISE_N_X(X)
+#define HK_NOISE_N_U(X) HK_NOISE_LIST_U_(X, "N")
+#define HK_NOISE_N_Y(X) HK_NOISE_LIST_Y_(X, "N")
+#define HK_NOISE_N_P(X) HK_NOISE_LIST_P_(X, "N")
+#define HK_NOISE_N_D(X) HK_NOISE_LIST_D_(X)
+HK_MODEL_DECLARE(noise_N, HK_NOISE_N);
+/* noise_m_s: velocity [m/s] */
+#define HK_NOISE_M_S_X(X)
+#define HK_NOISE_M_S_U(X) HK_NOISE_LIST_U_(X, "m/s")
+#define HK_NOISE_M_S_Y(X) HK_NOISE_LIST_Y_(X, "m/s")
+#define HK_NOISE_M_S_P(X) HK_NOISE_LIST_P_(X, "m/s")
+#define HK_NOISE_M_S_D(X) HK_NOISE_LIST_D_(X)
+HK_MODEL_DECLARE(noise_m_s, HK_NOISE_M_S);
+/* noise_m: position [m] */
+#define HK_NOISE_M_X(X)
+#define HK_NOISE_M_U(X) HK_NOISE_LIST_U_(X, "m")
+#define HK_NOISE_M_Y(X) HK_NOISE_LIST_Y_(X, "m")
+#define HK_NOISE_M_P(X) HK_NOISE_LIST_P_(X, "m")
+#define HK_NOISE_M_D(X) HK_NOISE_LIST_D_(X)
+HK_MODEL_DECLARE(noise_m, HK_NOISE_M);
 
 /** Seed the generator as PCG's srandom does: the state for `seed`. */
 static inline uint32_t hk_noise_seed_state(uint32_t seed) {

@@ -6,51 +6,34 @@
 #include "model_util.h"
 
 #define N HK_SHAFT_CHAIN_N
-#define NX (2 * N + 1)
-#define NU 2
+#define NX HK_NV(shaft_chain, x)
+#define NU HK_NV(shaft_chain, u)
 
-/* tables for the largest chain; the class counts take the first 2N+1 (3N+1) entries */
-#define SC_X(i)                                                                \
-  {"w_" #i, "rad/s", -1e4, 1e4, 0, 1, HK_X_VEL}, {"dth_" #i, "rad", -1e4, 1e4, 0, 1, HK_X_POS}
-#define SC_Y(i) {"w_" #i, "rad/s", -1e4, 1e4, 0, 1, HK_X_OTHER}, {"T_" #i, "N m", -1e4, 1e4, 0, 1, HK_X_OTHER}
-#define SC_P(i)                                                                                               \
-  {"J_" #i, "kg m^2", 1e-12, 1e6, 1.0, 1, HK_X_OTHER}, {"K_" #i, "N m/rad", 1e-9, 1e9, 0.5, 1, HK_X_OTHER},   \
-      {"D_" #i, "N m s/rad", 0, 1e9, 0.01, 1, HK_X_OTHER}
+HK_MODEL_TABLES(shaft_chain, HK_SHAFT_CHAIN);
 
-static const hk_var xs[] = {{"w_0", "rad/s", -1e4, 1e4, 0, 1, HK_X_VEL},
-                            SC_X(1), SC_X(2), SC_X(3), SC_X(4), SC_X(5), SC_X(6), SC_X(7)};
-static const hk_var us[] = {
-    {"T_m", "N m", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"T_e", "N m", -1e4, 1e4, 0, 1, HK_X_OTHER},
-};
-static const hk_var ys[] = {{"w_0", "rad/s", -1e4, 1e4, 0, 1, HK_X_OTHER},
-                            SC_Y(1), SC_Y(2), SC_Y(3), SC_Y(4), SC_Y(5), SC_Y(6), SC_Y(7)};
-static const hk_var ps[] = {{"J_0", "kg m^2", 1e-12, 1e6, 1.0, 1, HK_X_OTHER},
-                            SC_P(1), SC_P(2), SC_P(3), SC_P(4), SC_P(5), SC_P(6), SC_P(7)};
+/* element i's parameters by name, and the names a refusal gives */
+#define SC_ELEM_(pp, i) \
+  jv[i] = (pp)->J_##i, kv[i] = (pp)->K_##i, dv[i] = (pp)->D_##i, jn[i] = "1/J_" #i, kn[i] = "K_" #i, dn[i] = "D_" #i;
 
 static hk_status init(void *inst, const double *p, hk_msg *msg) {
-  static const char *const jn[] = {"1/J_0", "1/J_1", "1/J_2", "1/J_3", "1/J_4", "1/J_5", "1/J_6", "1/J_7"};
+  const hk_shaft_chain_params *pp = HK_PARAMS(shaft_chain, p);
+  double jv[N + 1] = {pp->J_0}, kv[N + 1] = {0}, dv[N + 1] = {0};
+  const char *jn[N + 1] = {"1/J_0"}, *kn[N + 1] = {0}, *dn[N + 1] = {0};
+  HK_SC_ELEMS_(SC_ELEM_, pp)
   hk_shaft_chain *m = inst;
   memset(m, 0, sizeof *m);
-  hk_status st = hk_scoef_set(&m->inv_j[0], 1 / p[0], jn[0], msg);
-  m->j[0] = p[0];
+  hk_status st = hk_scoef_set(&m->inv_j[0], 1 / jv[0], jn[0], msg);
+  m->j[0] = jv[0];
   for (int i = 1; i <= N && st == HK_OK; i++) {
-    const double *e = p + 3 * i - 2; /* J_i, K_i, D_i */
-    st = hk_scoef_set(&m->inv_j[i], 1 / e[0], jn[i], msg);
-    if (st == HK_OK) st = hk_scoef_set(&m->k[i], e[1], ps[3 * i - 1].name, msg);
-    if (st == HK_OK) st = hk_scoef_set(&m->d[i], e[2], ps[3 * i].name, msg);
-    m->j[i] = e[0], m->k_si[i] = e[1];
+    st = hk_scoef_set(&m->inv_j[i], 1 / jv[i], jn[i], msg);
+    if (st == HK_OK) st = hk_scoef_set(&m->k[i], kv[i], kn[i], msg);
+    if (st == HK_OK) st = hk_scoef_set(&m->d[i], dv[i], dn[i], msg);
+    m->j[i] = jv[i], m->k_si[i] = kv[i];
   }
   return st;
 }
 
-static void outputs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *y) {
-  hk_shaft_chain_y(inst, x, d, u, y);
-}
-
-static void derivs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *dx) {
-  hk_shaft_chain_dx(inst, x, d, u, dx);
-}
+HK_MODEL_SHIMS(shaft_chain)
 
 /* column of body i's speed in the state vector */
 static int wcol(int i) { return i == 0 ? 0 : 2 * i - 1; }
@@ -97,16 +80,11 @@ static double xscale(const void *inst, int i) {
 }
 
 const hk_model_class hk_shaft_chain_class = {
-    .name = "shaft_chain",
+    HK_MODEL_BASE(shaft_chain, shaft_chain),
+    HK_MODEL_FUNCS(shaft_chain),
     .section = "§3.5.6 (E8)",
     .header = "transmissions/shaft_chain.h",
-    .cname = "shaft_chain",
-    .nx = NX, .nu = NU, .ny = NX, .np = 3 * N + 1, .nd = 0,
-    .x = xs, .u = us, .y = ys, .p = ps,
-    .size = sizeof(hk_shaft_chain),
     .init = init,
-    .outputs = outputs,
-    .derivs = derivs,
     .partials = partials,
     .energy = energy,
     .xscale = xscale,

@@ -48,8 +48,44 @@ typedef struct hk_shaft_chain {
   double j[HK_SHAFT_CHAIN_N + 1], k_si[HK_SHAFT_CHAIN_N + 1]; /* SI, energy and bases */
 } hk_shaft_chain;
 
-/** The class descriptor (its counts follow HK_SHAFT_CHAIN_N). */
-extern const hk_model_class hk_shaft_chain_class;
+/** E(a, i) for i = 1..HK_SHAFT_CHAIN_N: the elements of the chain, for the lists below. */
+#define HK_SC_E1_(E, a) E(a, 1)
+#define HK_SC_E2_(E, a) HK_SC_E1_(E, a) E(a, 2)
+#define HK_SC_E3_(E, a) HK_SC_E2_(E, a) E(a, 3)
+#define HK_SC_E4_(E, a) HK_SC_E3_(E, a) E(a, 4)
+#define HK_SC_E5_(E, a) HK_SC_E4_(E, a) E(a, 5)
+#define HK_SC_E6_(E, a) HK_SC_E5_(E, a) E(a, 6)
+#define HK_SC_E7_(E, a) HK_SC_E6_(E, a) E(a, 7)
+#if HK_SHAFT_CHAIN_N == 1
+#define HK_SC_ELEMS_(E, a) HK_SC_E1_(E, a)
+#elif HK_SHAFT_CHAIN_N == 2
+#define HK_SC_ELEMS_(E, a) HK_SC_E2_(E, a)
+#elif HK_SHAFT_CHAIN_N == 3
+#define HK_SC_ELEMS_(E, a) HK_SC_E3_(E, a)
+#elif HK_SHAFT_CHAIN_N == 4
+#define HK_SC_ELEMS_(E, a) HK_SC_E4_(E, a)
+#elif HK_SHAFT_CHAIN_N == 5
+#define HK_SC_ELEMS_(E, a) HK_SC_E5_(E, a)
+#elif HK_SHAFT_CHAIN_N == 6
+#define HK_SC_ELEMS_(E, a) HK_SC_E6_(E, a)
+#else
+#define HK_SC_ELEMS_(E, a) HK_SC_E7_(E, a)
+#endif
+
+/* The variables, once (hk_model.h): body 0, then element i's entries; the counts follow
+ * HK_SHAFT_CHAIN_N. */
+#define HK_SC_XE_(X, i) X(w_##i, "rad/s", -1e4, 1e4, 0, 1, HK_X_VEL) X(dth_##i, "rad", -1e4, 1e4, 0, 1, HK_X_POS)
+#define HK_SC_YE_(X, i) X(w_##i, "rad/s", -1e4, 1e4, 0, 1) X(T_##i, "N m", -1e4, 1e4, 0, 1)
+#define HK_SC_PE_(X, i)                                                                                       \
+  X(J_##i, "kg m^2", 1e-12, 1e6, 1.0) X(K_##i, "N m/rad", 1e-9, 1e9, 0.5) X(D_##i, "N m s/rad", 0, 1e9, 0.01)
+#define HK_SHAFT_CHAIN_X(X) X(w_0, "rad/s", -1e4, 1e4, 0, 1, HK_X_VEL) HK_SC_ELEMS_(HK_SC_XE_, X)
+#define HK_SHAFT_CHAIN_U(X)      \
+  X(T_m, "N m", -1e4, 1e4, 0, 1) \
+  X(T_e, "N m", -1e4, 1e4, 0, 1)
+#define HK_SHAFT_CHAIN_Y(X) X(w_0, "rad/s", -1e4, 1e4, 0, 1) HK_SC_ELEMS_(HK_SC_YE_, X)
+#define HK_SHAFT_CHAIN_P(X) X(J_0, "kg m^2", 1e-12, 1e6, 1.0) HK_SC_ELEMS_(HK_SC_PE_, X)
+#define HK_SHAFT_CHAIN_D(X)
+HK_MODEL_DECLARE(shaft_chain, HK_SHAFT_CHAIN);
 
 /** Speed of body i (0 = motor) in the state vector. */
 #define HK_SC_W(x, i) ((i) == 0 ? (x)[0] : (x)[2 * (i) - 1])

@@ -3,49 +3,21 @@
 
 #include "model_util.h"
 
-static const hk_var xs[] = {
-    {"w_m", "rad/s", -1e4, 1e4, 0, 1, HK_X_VEL},
-    {"w_L", "rad/s", -1e4, 1e4, 0, 1, HK_X_VEL},
-    {"theta_e", "rad", -1e4, 1e4, 0, 1, HK_X_POS}, /* base 1/K: xscale */
-    {"theta_m", "rad", -1, 1, 0, HK_TURN, HK_X_POS},
-};
-static const hk_var us[] = {
-    {"T_m", "N m", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"T_e", "N m", -1e4, 1e4, 0, 1, HK_X_OTHER},
-};
-static const hk_var ys[] = {
-    {"w_m", "rad/s", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"w_L", "rad/s", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"T_s", "N m", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"theta_m", "rad", -0.5, 0.5, 0, HK_TURN, HK_X_OTHER},
-};
-/* nominal: Figure 3.11 (line 3700) */
-static const hk_var ps[] = {
-    {"J_m", "kg m^2", 1e-12, 1e6, 1.0, 1, HK_X_OTHER},
-    {"J_L", "kg m^2", 1e-12, 1e6, 1.0, 1, HK_X_OTHER},
-    {"K", "N m/rad", 1e-9, 1e9, 0.5, 1, HK_X_OTHER},
-    {"D", "N m s/rad", 0, 1e9, 0.01, 1, HK_X_OTHER},
-};
-static const char *const ds[] = {"theta_m_rev"};
+HK_MODEL_TABLES(two_mass, HK_TWO_MASS);
 
 static hk_status init(void *inst, const double *p, hk_msg *msg) {
   hk_two_mass *m = inst;
-  hk_status st = hk_scoef_set(&m->inv_jm, 1 / p[0], "1/J_m", msg);
-  if (st == HK_OK) st = hk_scoef_set(&m->inv_jl, 1 / p[1], "1/J_L", msg);
-  if (st == HK_OK) st = hk_scoef_set(&m->k, p[2], "K", msg);
-  if (st == HK_OK) st = hk_scoef_set(&m->d, p[3], "D", msg);
+  const hk_two_mass_params *pp = HK_PARAMS(two_mass, p);
+  hk_status st = hk_scoef_set(&m->inv_jm, 1 / pp->J_m, "1/J_m", msg);
+  if (st == HK_OK) st = hk_scoef_set(&m->inv_jl, 1 / pp->J_L, "1/J_L", msg);
+  if (st == HK_OK) st = hk_scoef_set(&m->k, pp->K, "K", msg);
+  if (st == HK_OK) st = hk_scoef_set(&m->d, pp->D, "D", msg);
   if (st == HK_OK) st = hk_turn_coef(&m->turn, msg);
-  m->jm = p[0], m->jl = p[1], m->k_si = p[2];
+  m->jm = pp->J_m, m->jl = pp->J_L, m->k_si = pp->K;
   return st;
 }
 
-static void outputs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *y) {
-  hk_two_mass_y(inst, x, d, u, y);
-}
-
-static void derivs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *dx) {
-  hk_two_mass_dx(inst, x, d, u, dx);
-}
+HK_MODEL_SHIMS(two_mass)
 
 static void partials(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *fx,
                      hk_real *fu, hk_real *yx, hk_real *yu) {
@@ -77,21 +49,15 @@ static double energy(const void *inst, const hk_real *x, const int32_t *d) {
 
 static double xscale(const void *inst, int i) {
   const hk_two_mass *m = inst;
-  return i == 2 ? 1 / m->k_si : xs[i].scale;
+  return i == 2 ? 1 / m->k_si : hk_two_mass_xt_[i].scale;
 }
 
 const hk_model_class hk_two_mass_class = {
-    .name = "two_mass",
+    HK_MODEL_BASE(two_mass, two_mass),
+    HK_MODEL_FUNCS(two_mass),
     .section = "§3.5.1-3.5.5 (E7)",
     .header = "transmissions/two_mass.h",
-    .cname = "two_mass",
-    .nx = 4, .nu = 2, .ny = 4, .np = 4, .nd = 1,
-    .x = xs, .u = us, .y = ys, .p = ps,
-    .d_names = ds,
-    .size = sizeof(hk_two_mass),
     .init = init,
-    .outputs = outputs,
-    .derivs = derivs,
     .partials = partials,
     .update = update,
     .energy = energy,

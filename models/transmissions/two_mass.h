@@ -39,8 +39,27 @@ typedef struct hk_two_mass {
   double jm, jl, k_si; /* SI, for the energy and the state base */
 } hk_two_mass;
 
-/** The class descriptor. */
-extern const hk_model_class hk_two_mass_class;
+/* The variables, once (hk_model.h). Nominal parameters: Figure 3.11 (line 3700). */
+#define HK_TWO_MASS_X(X)                                              \
+  X(w_m, "rad/s", -1e4, 1e4, 0, 1, HK_X_VEL)                          \
+  X(w_L, "rad/s", -1e4, 1e4, 0, 1, HK_X_VEL)                          \
+  X(theta_e, "rad", -1e4, 1e4, 0, 1, HK_X_POS) /* base 1/K: xscale */ \
+  X(theta_m, "rad", -1, 1, 0, HK_TURN, HK_X_POS)
+#define HK_TWO_MASS_U(X)         \
+  X(T_m, "N m", -1e4, 1e4, 0, 1) \
+  X(T_e, "N m", -1e4, 1e4, 0, 1)
+#define HK_TWO_MASS_Y(X)                   \
+  X(w_m, "rad/s", -1e4, 1e4, 0, 1)         \
+  X(w_L, "rad/s", -1e4, 1e4, 0, 1)         \
+  X(T_s, "N m", -1e4, 1e4, 0, 1)           \
+  X(theta_m, "rad", -0.5, 0.5, 0, HK_TURN)
+#define HK_TWO_MASS_P(X)            \
+  X(J_m, "kg m^2", 1e-12, 1e6, 1.0) \
+  X(J_L, "kg m^2", 1e-12, 1e6, 1.0) \
+  X(K, "N m/rad", 1e-9, 1e9, 0.5)   \
+  X(D, "N m s/rad", 0, 1e9, 0.01)
+#define HK_TWO_MASS_D(X) X(theta_m_rev)
+HK_MODEL_DECLARE(two_mass, HK_TWO_MASS);
 
 /** Transmission torque T_s [N m] from the state (w_m, w_L, K theta_e). */
 static inline hk_real hk_two_mass_ts(const hk_two_mass *p, const hk_real *x) {

@@ -3,58 +3,25 @@
 
 #include "model_util.h"
 
-static const hk_var xs[] = {
-    {"w_1", "rad/s", -1e4, 1e4, 0, 1, HK_X_VEL},
-    {"w_2", "rad/s", -1e4, 1e4, 0, 1, HK_X_VEL},
-    {"w_L", "rad/s", -1e4, 1e4, 0, 1, HK_X_VEL},
-    {"phi_1", "rad", -1e4, 1e4, 0, 1, HK_X_POS}, /* base 1/K_1: xscale */
-    {"phi_2", "rad", -1e4, 1e4, 0, 1, HK_X_POS}, /* base 1/K_2 */
-};
-static const hk_var us[] = {
-    {"T_m1", "N m", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"T_m2", "N m", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"T_e", "N m", -1e4, 1e4, 0, 1, HK_X_OTHER},
-};
-static const hk_var ys[] = {
-    {"w_1", "rad/s", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"w_2", "rad/s", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"w_L", "rad/s", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"T_g1", "N m", -1e4, 1e4, 0, 1, HK_X_OTHER},
-    {"T_g2", "N m", -1e4, 1e4, 0, 1, HK_X_OTHER},
-};
-static const hk_var ps[] = {
-    {"J_1", "kg m^2", 1e-12, 1e6, 1.0, 1, HK_X_OTHER},
-    {"J_2", "kg m^2", 1e-12, 1e6, 1.0, 1, HK_X_OTHER},
-    {"J_L", "kg m^2", 1e-12, 1e6, 1.0, 1, HK_X_OTHER},
-    {"n", "1", 1e-4, 1e4, 0.5, 1, HK_X_OTHER},
-    {"K_1", "N m/rad", 1e-9, 1e9, 0.5, 1, HK_X_OTHER},
-    {"K_2", "N m/rad", 1e-9, 1e9, 0.5, 1, HK_X_OTHER},
-    {"D_1", "N m s/rad", 0, 1e9, 0.01, 1, HK_X_OTHER},
-    {"D_2", "N m s/rad", 0, 1e9, 0.01, 1, HK_X_OTHER},
-};
+HK_MODEL_TABLES(two_motor_load, HK_TWO_MOTOR_LOAD);
 
 static hk_status init(void *inst, const double *p, hk_msg *msg) {
   hk_two_motor_load *m = inst;
-  hk_status st = hk_scoef_set(&m->inv_j1, 1 / p[0], "1/J_1", msg);
-  if (st == HK_OK) st = hk_scoef_set(&m->inv_j2, 1 / p[1], "1/J_2", msg);
-  if (st == HK_OK) st = hk_scoef_set(&m->inv_jl, 1 / p[2], "1/J_L", msg);
-  if (st == HK_OK) st = hk_scoef_set(&m->inv_njl, 1 / (p[3] * p[2]), "1/(n J_L)", msg);
-  if (st == HK_OK) st = hk_scoef_set(&m->inv_n, 1 / p[3], "1/n", msg);
-  if (st == HK_OK) st = hk_scoef_set(&m->k1, p[4], "K_1", msg);
-  if (st == HK_OK) st = hk_scoef_set(&m->k2, p[5], "K_2", msg);
-  if (st == HK_OK) st = hk_scoef_set(&m->d1, p[6], "D_1", msg);
-  if (st == HK_OK) st = hk_scoef_set(&m->d2, p[7], "D_2", msg);
-  m->j1 = p[0], m->j2 = p[1], m->jl = p[2], m->k1_si = p[4], m->k2_si = p[5];
+  const hk_two_motor_load_params *pp = HK_PARAMS(two_motor_load, p);
+  hk_status st = hk_scoef_set(&m->inv_j1, 1 / pp->J_1, "1/J_1", msg);
+  if (st == HK_OK) st = hk_scoef_set(&m->inv_j2, 1 / pp->J_2, "1/J_2", msg);
+  if (st == HK_OK) st = hk_scoef_set(&m->inv_jl, 1 / pp->J_L, "1/J_L", msg);
+  if (st == HK_OK) st = hk_scoef_set(&m->inv_njl, 1 / (pp->n * pp->J_L), "1/(n J_L)", msg);
+  if (st == HK_OK) st = hk_scoef_set(&m->inv_n, 1 / pp->n, "1/n", msg);
+  if (st == HK_OK) st = hk_scoef_set(&m->k1, pp->K_1, "K_1", msg);
+  if (st == HK_OK) st = hk_scoef_set(&m->k2, pp->K_2, "K_2", msg);
+  if (st == HK_OK) st = hk_scoef_set(&m->d1, pp->D_1, "D_1", msg);
+  if (st == HK_OK) st = hk_scoef_set(&m->d2, pp->D_2, "D_2", msg);
+  m->j1 = pp->J_1, m->j2 = pp->J_2, m->jl = pp->J_L, m->k1_si = pp->K_1, m->k2_si = pp->K_2;
   return st;
 }
 
-static void outputs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *y) {
-  hk_two_motor_load_y(inst, x, d, u, y);
-}
-
-static void derivs(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *dx) {
-  hk_two_motor_load_dx(inst, x, d, u, dx);
-}
+HK_MODEL_SHIMS(two_motor_load)
 
 static void partials(const void *inst, const hk_real *x, const int32_t *d, const hk_real *u, hk_real *fx,
                      hk_real *fu, hk_real *yx, hk_real *yu) {
@@ -92,16 +59,11 @@ static double xscale(const void *inst, int i) {
 }
 
 const hk_model_class hk_two_motor_load_class = {
-    .name = "two_motor_load",
+    HK_MODEL_BASE(two_motor_load, two_motor_load),
+    HK_MODEL_FUNCS(two_motor_load),
     .section = "§3.5.7-3.5.8 (E9)",
     .header = "transmissions/two_motor_load.h",
-    .cname = "two_motor_load",
-    .nx = 5, .nu = 3, .ny = 5, .np = 8, .nd = 0,
-    .x = xs, .u = us, .y = ys, .p = ps,
-    .size = sizeof(hk_two_motor_load),
     .init = init,
-    .outputs = outputs,
-    .derivs = derivs,
     .partials = partials,
     .energy = energy,
     .xscale = xscale,

@@ -37,8 +37,34 @@ typedef struct hk_two_motor_load {
   double j1, j2, jl, k1_si, k2_si; /* SI, energy and bases */
 } hk_two_motor_load;
 
-/** The class descriptor. */
-extern const hk_model_class hk_two_motor_load_class;
+/* The variables, once (hk_model.h). */
+#define HK_TWO_MOTOR_LOAD_X(X)                                        \
+  X(w_1, "rad/s", -1e4, 1e4, 0, 1, HK_X_VEL)                          \
+  X(w_2, "rad/s", -1e4, 1e4, 0, 1, HK_X_VEL)                          \
+  X(w_L, "rad/s", -1e4, 1e4, 0, 1, HK_X_VEL)                          \
+  X(phi_1, "rad", -1e4, 1e4, 0, 1, HK_X_POS) /* base 1/K_1: xscale */ \
+  X(phi_2, "rad", -1e4, 1e4, 0, 1, HK_X_POS) /* base 1/K_2 */
+#define HK_TWO_MOTOR_LOAD_U(X)    \
+  X(T_m1, "N m", -1e4, 1e4, 0, 1) \
+  X(T_m2, "N m", -1e4, 1e4, 0, 1) \
+  X(T_e, "N m", -1e4, 1e4, 0, 1)
+#define HK_TWO_MOTOR_LOAD_Y(X)     \
+  X(w_1, "rad/s", -1e4, 1e4, 0, 1) \
+  X(w_2, "rad/s", -1e4, 1e4, 0, 1) \
+  X(w_L, "rad/s", -1e4, 1e4, 0, 1) \
+  X(T_g1, "N m", -1e4, 1e4, 0, 1)  \
+  X(T_g2, "N m", -1e4, 1e4, 0, 1)
+#define HK_TWO_MOTOR_LOAD_P(X)      \
+  X(J_1, "kg m^2", 1e-12, 1e6, 1.0) \
+  X(J_2, "kg m^2", 1e-12, 1e6, 1.0) \
+  X(J_L, "kg m^2", 1e-12, 1e6, 1.0) \
+  X(n, "1", 1e-4, 1e4, 0.5)         \
+  X(K_1, "N m/rad", 1e-9, 1e9, 0.5) \
+  X(K_2, "N m/rad", 1e-9, 1e9, 0.5) \
+  X(D_1, "N m s/rad", 0, 1e9, 0.01) \
+  X(D_2, "N m s/rad", 0, 1e9, 0.01)
+#define HK_TWO_MOTOR_LOAD_D(X)
+HK_MODEL_DECLARE(two_motor_load, HK_TWO_MOTOR_LOAD);
 
 /** Gear torques t[0..1] and the gear deflection rates r[0..1] = w_i - w_L/n from the state. */
 static inline void hk_two_motor_load_gears(const hk_two_motor_load *p, const hk_real *x, hk_real *t, hk_real *r) {
