@@ -15,11 +15,10 @@
 #include "rigs/cart_pendulum.h"
 #include "sensors/encoder.h"
 
-static const double p_enc[3] = {4096, 16, 1e-3};
 
 static hk_status build(hk_system *s) {
   hk_status st = hk_sys_add(s, &hk_cart_pendulum_class, "cart", NULL, 0, NULL);
-  if (st == HK_OK) st = hk_sys_add(s, &hk_encoder_class, "enc", NULL, 0, p_enc);
+  if (st == HK_OK) st = hk_sys_add(s, &hk_encoder_class, "enc", NULL, 0, hk_encoder_pv(&hk_encoder_nominal));
   if (st == HK_OK) st = hk_sys_input(s, "u_a", "cart.u_a");
   if (st == HK_OK) st = hk_sys_constant(s, "cart.F_d", 0);
   if (st == HK_OK) st = hk_sys_connect(s, "cart.th", "enc.theta");

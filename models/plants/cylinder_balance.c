@@ -49,20 +49,28 @@
 #define CB_G 9.81
 #define CB_M 500.0
 
-const double hk_cylinder_balance_p_valve[9] = {0.01, 5e-4, 0, HK_HYD_CD, HK_HYD_RHO, HK_HYD_NU, HK_HYD_RE_TR, 2e7, 1e-13};
-const double hk_cylinder_balance_p_pipe[5] = {1e-5, 1e9, 2e7, -0.9e5, HK_HYD_RHO};
-const double hk_cylinder_balance_p_bv[12] = {2e-4, 5e-5,      750,       3e5,          0.005, 5e-4,
-                                             1e-5, HK_HYD_CD, HK_HYD_RHO, HK_HYD_NU, HK_HYD_RE_TR, 2e7};
-const double hk_cylinder_balance_p_cyl[14] = {2e-3, 1e-3, 0.5, 5.1e-4, 2.7e-4, 1e9, 0, 0, CB_M, 5000, 1e7, 5e6,
-                                              2e7,  -0.9e5};
-static const double p_sv[4] = {628.3185307179586, 0.7, 100, 1};
+hk_cylinder_balance_set hk_cylinder_balance_set_nominal(void) {
+  hk_cylinder_balance_set p;
+  p.sv = hk_servo_valve_nominal;
+  p.valve = hk_valve4_nominal;
+  p.valve.b = 0.01, p.valve.C_lk = 1e-13;
+  p.pipe_a = hk_chamber_nominal; /* V_A = 1e-5 m^3 */
+  p.pipe_a.beta = 1e9, p.pipe_a.p_s = 2e7, p.pipe_a.p_floor = -0.9e5, p.pipe_a.rho = HK_HYD_RHO;
+  p.bv = hk_balance_valve_nominal;
+  p.bv.F_0 = 750, p.bv.b = 0.005;
+  p.cyl = hk_cylinder_nominal;
+  p.cyl.L = 0.5, p.cyl.V10 = 5.1e-4, p.cyl.V20 = 2.7e-4, p.cyl.m = CB_M, p.cyl.B = 5000;
+  p.cyl.p_s = 2e7, p.cyl.p_floor = -0.9e5;
+  return p;
+}
 
 static hk_status build(hk_system *s) {
-  hk_status st = hk_sys_add(s, &hk_servo_valve_class, "sv", NULL, 0, p_sv);
-  if (st == HK_OK) st = hk_sys_add(s, &hk_valve4_class, "valve", NULL, 0, hk_cylinder_balance_p_valve);
-  if (st == HK_OK) st = hk_sys_add(s, &hk_chamber_class, "pipe_a", NULL, 0, hk_cylinder_balance_p_pipe);
-  if (st == HK_OK) st = hk_sys_add(s, &hk_balance_valve_class, "bv", NULL, 0, hk_cylinder_balance_p_bv);
-  if (st == HK_OK) st = hk_sys_add(s, &hk_cylinder_class, "cyl", NULL, 0, hk_cylinder_balance_p_cyl);
+  const hk_cylinder_balance_set p = hk_cylinder_balance_set_nominal();
+  hk_status st = hk_sys_add(s, &hk_servo_valve_class, "sv", NULL, 0, hk_servo_valve_pv(&p.sv));
+  if (st == HK_OK) st = hk_sys_add(s, &hk_valve4_class, "valve", NULL, 0, hk_valve4_pv(&p.valve));
+  if (st == HK_OK) st = hk_sys_add(s, &hk_chamber_class, "pipe_a", NULL, 0, hk_chamber_pv(&p.pipe_a));
+  if (st == HK_OK) st = hk_sys_add(s, &hk_balance_valve_class, "bv", NULL, 0, hk_balance_valve_pv(&p.bv));
+  if (st == HK_OK) st = hk_sys_add(s, &hk_cylinder_class, "cyl", NULL, 0, hk_cylinder_pv(&p.cyl));
   if (st == HK_OK) st = hk_sys_input(s, "u", "sv.u");
   if (st == HK_OK) st = hk_sys_connect(s, "sv.x_v", "valve.x_v");
   if (st == HK_OK) st = hk_sys_constant(s, "valve.p_s", 2e7);

@@ -17,12 +17,13 @@
 #include "rigs/furuta.h"
 #include "sensors/encoder.h"
 
-static const double p_enc[3] = {2048, 16, 1e-3};
 
 static hk_status build(hk_system *s) {
+  hk_encoder_params enc = hk_encoder_nominal;
+  enc.CPR = 2048;
   hk_status st = hk_sys_add(s, &hk_furuta_class, "furuta", NULL, 0, NULL);
-  if (st == HK_OK) st = hk_sys_add(s, &hk_encoder_class, "enc_arm", NULL, 0, p_enc);
-  if (st == HK_OK) st = hk_sys_add(s, &hk_encoder_class, "enc_pend", NULL, 0, p_enc);
+  if (st == HK_OK) st = hk_sys_add(s, &hk_encoder_class, "enc_arm", NULL, 0, hk_encoder_pv(&enc));
+  if (st == HK_OK) st = hk_sys_add(s, &hk_encoder_class, "enc_pend", NULL, 0, hk_encoder_pv(&enc));
   if (st == HK_OK) st = hk_sys_input(s, "u_a", "furuta.u_a");
   if (st == HK_OK) st = hk_sys_constant(s, "furuta.T_d", 0);
   if (st == HK_OK) st = hk_sys_connect(s, "furuta.th1", "enc_arm.theta");

@@ -22,12 +22,12 @@
 #include "motors/induction_motor.h"
 #include "plants/plants.h"
 
-static const double p_load[7] = {0.02, 0.1, 0.15, 0.1, 1e-3, 0.1, 1};
-
 static hk_status build(hk_system *s) {
+  hk_karnopp_rot_params load = hk_karnopp_rot_nominal;
+  load.J = 0.02, load.F_c = 0.1, load.F_s = 0.15, load.F_v = 1e-3, load.delta = 0.1;
   hk_status st = hk_sys_add(s, &hk_ac_supply_class, "supply", NULL, 0, NULL);
   if (st == HK_OK) st = hk_sys_add(s, &hk_induction_motor_el_class, "motor", NULL, 0, NULL);
-  if (st == HK_OK) st = hk_sys_add(s, &hk_karnopp_rot_class, "load", NULL, 0, p_load);
+  if (st == HK_OK) st = hk_sys_add(s, &hk_karnopp_rot_class, "load", NULL, 0, hk_karnopp_rot_pv(&load));
   if (st == HK_OK) st = hk_sys_input(s, "U", "supply.U");
   if (st == HK_OK) st = hk_sys_input(s, "f", "supply.f");
   if (st == HK_OK) st = hk_sys_connect(s, "supply.u_a", "motor.u_a");

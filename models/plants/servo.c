@@ -29,6 +29,7 @@
  * perturbation at speed would grow by |R(-46)| ~ 1.7e5 a step. Rosenbrock2 works on the plant
  * too (double and float).
  */
+#include "friction/lugre.h"
 #include "friction/lugre_step.h"
 #include "mechanics/elastic_shaft.h"
 #include "mechanics/gear.h"
@@ -38,23 +39,36 @@
 #include "sensors/encoder.h"
 #include "sensors/noise.h"
 
-/** The servo's nominal parameters (SI), in each model's table order. */
-const double hk_servo_p_motor[6] = {1.0, 1e-3, 0.05, 1e-4, 0.0, 12.0};
-const double hk_servo_p_gear[1] = {0.1};
-const double hk_servo_p_shaft[2] = {50.0, 0.05};
-const double hk_servo_p_load[2] = {1e-2, 1e-3};
-const double hk_servo_p_fric[6] = {1e3, 0.01, 0.01, 0.05, 0.08, 0.05};
-static const double p_enc[3] = {4096, 16, 1e-3};
-static const double p_noise[4] = {0.01, 1, 0, 1};
+/* the continuous LuGre the tests compare with takes the same parameters as the plant's */
+HK_STATIC_ASSERT_(sizeof(hk_lugre_rot_params) == sizeof(hk_lugre_step_rot_params) &&
+                      HK_IX(lugre_rot, p, v_s) == HK_IX(lugre_step_rot, p, v_s),
+                  "lugre_rot and lugre_step_rot parameter layouts");
+
+hk_servo_set hk_servo_set_nominal(void) {
+  hk_servo_set p;
+  p.motor = hk_dc_motor_nominal; /* the model's nominal is ANCHORS.md's servo4 motor */
+  p.gear = hk_gear_nominal;      /* n = 0.1 */
+  p.shaft = hk_elastic_shaft_nominal;
+  p.shaft.D_s = 0.05;
+  p.load = hk_rigid_shaft_nominal;
+  p.load.J = 1e-2;
+  p.friction = hk_lugre_step_rot_nominal;
+  p.friction.sigma_0 = 1e3, p.friction.sigma_1 = 0.01, p.friction.sigma_2 = 0.01;
+  p.friction.F_c = 0.05, p.friction.F_s = 0.08, p.friction.v_s = 0.05;
+  p.encoder = hk_encoder_nominal; /* 4096 counts, 16 bits, speed over 1 ms */
+  p.i_sensor = hk_noise_A_nominal; /* 0.01 A, seed 1 */
+  return p;
+}
 
 hk_status hk_servo_build(hk_system *s, const hk_model_class *friction) {
-  hk_status st = hk_sys_add(s, &hk_dc_motor_class, "motor", NULL, 0, hk_servo_p_motor);
-  if (st == HK_OK) st = hk_sys_add(s, &hk_gear_class, "gear", NULL, 0, hk_servo_p_gear);
-  if (st == HK_OK) st = hk_sys_add(s, &hk_elastic_shaft_class, "shaft", NULL, 0, hk_servo_p_shaft);
-  if (st == HK_OK) st = hk_sys_add(s, &hk_rigid_shaft_class, "load", NULL, 0, hk_servo_p_load);
-  if (st == HK_OK) st = hk_sys_add(s, friction, "friction", NULL, 0, hk_servo_p_fric);
-  if (st == HK_OK) st = hk_sys_add(s, &hk_encoder_class, "encoder", NULL, 0, p_enc);
-  if (st == HK_OK) st = hk_sys_add(s, &hk_noise_A_class, "i_sensor", NULL, 0, p_noise);
+  const hk_servo_set p = hk_servo_set_nominal();
+  hk_status st = hk_sys_add(s, &hk_dc_motor_class, "motor", NULL, 0, hk_dc_motor_pv(&p.motor));
+  if (st == HK_OK) st = hk_sys_add(s, &hk_gear_class, "gear", NULL, 0, hk_gear_pv(&p.gear));
+  if (st == HK_OK) st = hk_sys_add(s, &hk_elastic_shaft_class, "shaft", NULL, 0, hk_elastic_shaft_pv(&p.shaft));
+  if (st == HK_OK) st = hk_sys_add(s, &hk_rigid_shaft_class, "load", NULL, 0, hk_rigid_shaft_pv(&p.load));
+  if (st == HK_OK) st = hk_sys_add(s, friction, "friction", NULL, 0, hk_lugre_step_rot_pv(&p.friction));
+  if (st == HK_OK) st = hk_sys_add(s, &hk_encoder_class, "encoder", NULL, 0, hk_encoder_pv(&p.encoder));
+  if (st == HK_OK) st = hk_sys_add(s, &hk_noise_A_class, "i_sensor", NULL, 0, hk_noise_A_pv(&p.i_sensor));
   if (st == HK_OK) st = hk_sys_input(s, "u_a", "motor.u_a");
   if (st == HK_OK) st = hk_sys_connect(s, "motor.w_m", "gear.w_in");
   if (st == HK_OK) st = hk_sys_connect(s, "gear.w_out", "shaft.w_a");

@@ -2,9 +2,10 @@
 #include "plants/servo4.h"
 
 static hk_status build_with(hk_system *s, double l_a) {
-  double pm[6] = {1.0, l_a, 0.05, 1e-4, 0.0, 12.0};
+  hk_dc_motor_params pm = hk_dc_motor_nominal; /* the models' nominal values are ANCHORS.md's servo4 */
+  pm.L_a = l_a;
   /* instances live in the system's own arena: any number of servo4 systems can coexist */
-  hk_status st = hk_sys_add(s, &hk_dc_motor_class, "motor", NULL, 0, pm);
+  hk_status st = hk_sys_add(s, &hk_dc_motor_class, "motor", NULL, 0, hk_dc_motor_pv(&pm));
   if (st == HK_OK) st = hk_sys_add(s, &hk_elastic_shaft_class, "shaft", NULL, 0, NULL);
   if (st == HK_OK) st = hk_sys_add(s, &hk_inertia_class, "load", NULL, 0, NULL);
   if (st == HK_OK) st = hk_sys_input(s, "u_a", "motor.u_a");
@@ -42,8 +43,9 @@ const hk_plant hk_plant_servo4_stiff = {
     "its electrical rate 1/T_a = R_a/L_a = 1e5 1/s does not fit Q15.16"};
 
 hk_status hk_servo4_init(hk_servo4 *p, const double *pm, const double *ps, const double *pl, hk_msg *msg) {
-  static const double nm[6] = {1.0, 1e-3, 0.05, 1e-4, 0.0, 12.0}, ns[2] = {50, 0.01}, nl[2] = {1e-3, 1e-3};
-  const double *a = pm ? pm : nm, *b = ps ? ps : ns, *c = pl ? pl : nl;
+  const double *a = pm ? pm : hk_dc_motor_pv(&hk_dc_motor_nominal);
+  const double *b = ps ? ps : hk_elastic_shaft_pv(&hk_elastic_shaft_nominal);
+  const double *c = pl ? pl : hk_inertia_pv(&hk_inertia_nominal);
   hk_status st = hk_model_check_params(&hk_dc_motor_class, a, msg);
   if (st == HK_OK) st = hk_dc_motor_class.init(&p->motor, a, msg);
   if (st == HK_OK) st = hk_model_check_params(&hk_elastic_shaft_class, b, msg);

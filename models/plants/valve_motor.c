@@ -40,19 +40,28 @@
 #include "plants/plants.h"
 #include "sensors/encoder.h"
 
-/** The valve_motor's nominal parameters (SI), in each model's table order. */
-const double hk_valve_motor_p_sv[4] = {628.3185307179586, 0.7, 100, 1};
-const double hk_valve_motor_p_valve[9] = {0.02, 5e-4, 0, HK_HYD_CD, HK_HYD_RHO, HK_HYD_NU, HK_HYD_RE_TR, 2e7, 1e-13};
-const double hk_valve_motor_p_motor[10] = {1e-5, 1e-4, 1e-4, 1e9, 4e-12, 0, 0.0125, 0, 2e7, -0.9e5};
-const double hk_valve_motor_p_fric[6] = {1e4, 0.02, 0.02, 2, 3, 0.1};
-static const double p_enc[3] = {4096, 16, 4e-3};
+hk_valve_motor_set hk_valve_motor_set_nominal(void) {
+  hk_valve_motor_set p;
+  p.sv = hk_servo_valve_nominal; /* 100 Hz, zeta 0.7 */
+  p.valve = hk_valve4_nominal;   /* critical centre, b = 20 mm, x_vmax = 0.5 mm, 200 bar */
+  p.valve.C_lk = 1e-13;          /* null leakage per land */
+  p.motor = hk_hyd_motor_nominal; /* the Figure 4.12 case: D_m, V1 = V2, beta, C_im, J_t */
+  p.motor.p_s = 2e7, p.motor.p_floor = -0.9e5;
+  p.friction = hk_lugre_rot_nominal;
+  p.friction.sigma_0 = 1e4, p.friction.sigma_1 = 0.02, p.friction.sigma_2 = 0.02;
+  p.friction.F_c = 2, p.friction.F_s = 3, p.friction.v_s = 0.1;
+  p.encoder = hk_encoder_nominal;
+  p.encoder.T_s = 4e-3;
+  return p;
+}
 
 static hk_status build(hk_system *s) {
-  hk_status st = hk_sys_add(s, &hk_servo_valve_class, "sv", NULL, 0, hk_valve_motor_p_sv);
-  if (st == HK_OK) st = hk_sys_add(s, &hk_valve4_class, "valve", NULL, 0, hk_valve_motor_p_valve);
-  if (st == HK_OK) st = hk_sys_add(s, &hk_hyd_motor_class, "motor", NULL, 0, hk_valve_motor_p_motor);
-  if (st == HK_OK) st = hk_sys_add(s, &hk_lugre_rot_class, "friction", NULL, 0, hk_valve_motor_p_fric);
-  if (st == HK_OK) st = hk_sys_add(s, &hk_encoder_class, "encoder", NULL, 0, p_enc);
+  const hk_valve_motor_set p = hk_valve_motor_set_nominal();
+  hk_status st = hk_sys_add(s, &hk_servo_valve_class, "sv", NULL, 0, hk_servo_valve_pv(&p.sv));
+  if (st == HK_OK) st = hk_sys_add(s, &hk_valve4_class, "valve", NULL, 0, hk_valve4_pv(&p.valve));
+  if (st == HK_OK) st = hk_sys_add(s, &hk_hyd_motor_class, "motor", NULL, 0, hk_hyd_motor_pv(&p.motor));
+  if (st == HK_OK) st = hk_sys_add(s, &hk_lugre_rot_class, "friction", NULL, 0, hk_lugre_rot_pv(&p.friction));
+  if (st == HK_OK) st = hk_sys_add(s, &hk_encoder_class, "encoder", NULL, 0, hk_encoder_pv(&p.encoder));
   if (st == HK_OK) st = hk_sys_input(s, "u", "sv.u");
   if (st == HK_OK) st = hk_sys_connect(s, "sv.x_v", "valve.x_v");
   if (st == HK_OK) st = hk_sys_constant(s, "valve.p_s", 2e7);

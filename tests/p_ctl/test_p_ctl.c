@@ -542,13 +542,14 @@ static double orifice_pu(double a, double d, double e) {
  * the final error (the small opening is inside the laminar band: half the turbulent flow). */
 static void test_valve_motor(void **state) {
   (void)state;
-  const double *pv = hk_valve_motor_p_valve, *pm = hk_valve_motor_p_motor, *pf = hk_valve_motor_p_fric;
-  double p_s = 2e7, am = pv[0] * pv[1];
-  double kq = pv[3] * am * sqrt(p_s / pv[4]); /* q_b = C_d b x_vmax sqrt(p_s/rho), K_q0 of (4.37) */
-  double kqd = kq / pm[0], kp = 40.0 / kqd, k_v = kp * kqd, rise = log(9.0) / k_v;
-  double ftr = 9.0 * pv[6] * pv[6] * pv[4] * pv[5] * pv[5] * 3.14159265358979323846 / (32.0 * pv[3] * pv[3]);
-  double e_l = ftr / (am * p_s), p_l = pf[4] / pm[0], d = (p_s - p_l) / (2.0 * p_s);
-  double need = (pm[4] + pv[8]) * p_l / kq, lo = 0, hi = 1;
+  const hk_valve_motor_set P = hk_valve_motor_set_nominal();
+  const hk_valve4_params *pv = &P.valve;
+  double p_s = 2e7, am = pv->b * pv->x_vmax;
+  double kq = pv->C_d * am * sqrt(p_s / pv->rho); /* q_b = C_d b x_vmax sqrt(p_s/rho), K_q0 of (4.37) */
+  double kqd = kq / P.motor.D_m, kp = 40.0 / kqd, k_v = kp * kqd, rise = log(9.0) / k_v;
+  double ftr = 9.0 * pv->Re_tr * pv->Re_tr * pv->rho * pv->nu * pv->nu * 3.14159265358979323846 / (32.0 * pv->C_d * pv->C_d);
+  double e_l = ftr / (am * p_s), p_l = P.friction.F_s / P.motor.D_m, d = (p_s - p_l) / (2.0 * p_s);
+  double need = (P.motor.C_im + pv->C_lk) * p_l / kq, lo = 0, hi = 1;
   for (int k = 0; k < 100; k++) {
     double m = 0.5 * (lo + hi);
     if (orifice_pu(m, d, e_l) < need) lo = m;

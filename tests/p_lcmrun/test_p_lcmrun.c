@@ -245,7 +245,7 @@ static void check_log(void) {
       assert_int_equal(ri.n_param, sys.np);
       int ra = hk_sys_find_param(&sys, "motor.R_a");
       assert_string_equal(ri.param_name[ra], "motor.R_a");
-      assert_true(ri.param_value[ra] == hk_servo_p_motor[0]); /* the value at start */
+      assert_true(ri.param_value[ra] == hk_servo_set_nominal().motor.R_a); /* the value at start */
       assert_int_equal(ri.n_in, 1);
       assert_string_equal(ri.in_name[0], "u_a");
       assert_true(ri.in_value[0] == 0.0); /* the safe value, before any command */

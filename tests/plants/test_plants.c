@@ -82,8 +82,9 @@ static void test_servo_steady_state(void **state) {
   (void)state;
   setup(&hk_plant_servo, HK_RK4, 1e-4);
   run_for(2.0);
-  const double r = hk_servo_p_motor[0], k = hk_servo_p_motor[2], n = hk_servo_p_gear[0], bl = hk_servo_p_load[1];
-  const double s2 = hk_servo_p_fric[2], tc = hk_servo_p_fric[3], u = 12;
+  const hk_servo_set P = hk_servo_set_nominal();
+  const double r = P.motor.R_a, k = P.motor.K, n = P.gear.n, bl = P.load.B;
+  const double s2 = P.friction.sigma_2, tc = P.friction.F_c, u = 12;
   double wm = (u - r * n * tc / k) / (k + r * n * n * (s2 + bl) / k), wl = n * wm;
   double ts = tc + (s2 + bl) * wl, i = n * ts / k;
   printf("servo steady: w_m %.9f (closed form %.9f), w_L %.9f (%.9f), i_a %.9f (%.9f), T_shaft %.9f (%.9f)\n",
