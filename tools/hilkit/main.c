@@ -2,6 +2,7 @@
  *
  *   hilkit run PLANT [--method M] [--h SECONDS] [--t SECONDS] [--every N] [--out FILE]
  *   hilkit list
+ *   hilkit models [--json]     the model library's classes (models.def), or their metadata as JSON
  *   hilkit describe PLANT
  *   hilkit compose PLANT [--name NAME] [--out FILE]
  *   hilkit --help
@@ -33,6 +34,7 @@ int hk_replay_main(int argc, char **argv);
 #include "dbc.h"
 #endif
 #include "hk_plant.h"
+#include "models.h"
 #include "plants/plants.h"
 
 static hk_system sys;
@@ -45,6 +47,7 @@ static void usage(FILE *f) {
           "  hilkit run PLANT [options]   run a built-in plant: a batch run writing CSV, or a live\n"
           "                               run paced in real time talking LCM (options below)\n"
           "  hilkit list                  list the built-in plants and methods\n"
+          "  hilkit models [--json]       list the model library's classes (or their metadata as JSON)\n"
           "  hilkit describe PLANT        every state, input, output and parameter of a plant:\n"
           "                               unit, SI range, nominal and value in force\n"
           "  hilkit compose PLANT         write the plant's compile-time composed step (C header)\n"
@@ -101,6 +104,72 @@ static int cmd_list(void) {
     printf("\n");
   }
   printf("hilkit describe PLANT: its states, inputs, outputs and parameters\n");
+  return 0;
+}
+
+/* ---- models ---- */
+
+/* a JSON string: the metadata holds plain text (units, names, section marks in UTF-8) */
+static void json_str(const char *v) {
+  putchar('"');
+  for (const char *c = v ? v : ""; *c; c++) {
+    if (*c == '"' || *c == '\\') printf("\\%c", *c);
+    else if ((unsigned char)*c < 0x20) printf("\\u%04x", (unsigned)(unsigned char)*c);
+    else putchar(*c);
+  }
+  putchar('"');
+}
+
+static void json_vars(const char *key, const hk_var *t, int n, int with_scale) {
+  printf(",\n   \"%s\": [", key);
+  for (int i = 0; i < n; i++) {
+    printf("%s\n    {\"name\": ", i ? "," : "");
+    json_str(t[i].name);
+    printf(", \"unit\": ");
+    json_str(t[i].unit);
+    printf(", \"min\": %.17g, \"max\": %.17g, \"nominal\": %.17g", t[i].min, t[i].max, t[i].nominal);
+    if (with_scale) printf(", \"scale\": %.17g", t[i].scale);
+    printf("}");
+  }
+  printf("]");
+}
+
+static int cmd_models(int argc, char **argv) {
+  int json = argc > 0 && !strcmp(argv[0], "--json");
+  if (argc > (json ? 1 : 0)) {
+    fprintf(stderr, "usage: hilkit models [--json]\n");
+    return 2;
+  }
+  if (!json) {
+    printf("model classes (%d, models/models.def):\n", hk_model_class_count);
+    for (int i = 0; hk_model_classes[i]; i++) {
+      const hk_model_class *c = hk_model_classes[i];
+      printf("  %-22s %-34s %2d x %2d u %2d y %2d p  %s\n", c->name, c->header, c->nx, c->nu, c->ny, c->np,
+             c->section);
+    }
+    return 0;
+  }
+  printf("[");
+  for (int i = 0; hk_model_classes[i]; i++) {
+    const hk_model_class *c = hk_model_classes[i];
+    printf("%s\n  {\"name\": ", i ? "," : "");
+    json_str(c->name);
+    printf(", \"section\": ");
+    json_str(c->section);
+    printf(", \"header\": ");
+    json_str(c->header);
+    json_vars("states", c->x, c->nx, 1);
+    json_vars("inputs", c->u, c->nu, 1);
+    json_vars("outputs", c->y, c->ny, 1);
+    json_vars("parameters", c->p, c->np, 0);
+    printf(",\n   \"discrete\": [");
+    for (int k = 0; k < c->nd; k++) {
+      printf("%s", k ? ", " : "");
+      json_str(c->d_names[k]);
+    }
+    printf("], \"partials\": %s}", c->partials ? "true" : "false");
+  }
+  printf("\n]\n");
   return 0;
 }
 
@@ -522,6 +591,7 @@ int main(int argc, char **argv) {
     }
   if (!strcmp(argv[1], "run")) return cmd_run(argc - 2, argv + 2);
   if (!strcmp(argv[1], "list")) return cmd_list();
+  if (!strcmp(argv[1], "models")) return cmd_models(argc - 2, argv + 2);
   if (!strcmp(argv[1], "describe")) return cmd_describe(argc - 2, argv + 2);
   if (!strcmp(argv[1], "compose")) return cmd_compose(argc - 2, argv + 2);
 #ifdef HK_HAVE_CAN_MAP
