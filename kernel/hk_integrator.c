@@ -175,7 +175,7 @@ void hk_int_invalidate(hk_integrator *it) {
 /* ---- helpers ---- */
 
 static bool coef_nz(hk_coef c) {
-#if HK_ACC_IS_REAL
+#if HK_SCALAR != HK_SCALAR_FIXED
   return c != 0;
 #else
   return c.v != 0;
@@ -315,7 +315,7 @@ static hk_real maxabs(const hk_real *v, int n) {
  * c*delta; in fixed point on delta itself (2 LSB), since c*delta underflows there. */
 static bool converged(const hk_integrator *it, hk_coef c, const hk_real *d, int n) {
   hk_real m = maxabs(d, n);
-#if HK_ACC_IS_REAL
+#if HK_SCALAR != HK_SCALAR_FIXED
   if (!hk_isfinite(m)) return false;
   return hk_le(hk_abs(hk_coef_mul(c, m)), it->newton_tol);
 #else

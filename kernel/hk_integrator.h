@@ -178,6 +178,10 @@ static inline void hk_rk4_inline(const hk_integrator *it, hk_rhs_fn f, void *ctx
 #if HK_ACC_IS_REAL
     (void)X;
     x[q] = x[q] + b * (k1[q] + HK_R(2) * (k2[q] + k3[q]) + k4[q]);
+#elif HK_SCALAR == HK_SCALAR_FLOAT
+    /* the same weighted sum, added to the compensated accumulator */
+    X[q] = hk_acc_madd(X[q], b, k1[q] + HK_R(2) * (k2[q] + k3[q]) + k4[q]);
+    x[q] = hk_acc_real(X[q]);
 #else
     /* the weighted sum is exact in 64 bits; |b| < 1/6 keeps b*s below 2^63 */
     int64_t s = (int64_t)k1[q].v + 2 * ((int64_t)k2[q].v + k3[q].v) + k4[q].v;

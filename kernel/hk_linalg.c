@@ -54,7 +54,7 @@ void hk_matvec(const hk_real *a, int n, const hk_real *x, hk_real *y) {
 }
 
 void hk_coef_matvec_madd(hk_real *y, hk_coef c, const hk_real *a, int n, const hk_real *x) {
-#if HK_ACC_IS_REAL
+#if HK_SCALAR != HK_SCALAR_FIXED
   for (int i = 0; i < n; i++) {
     hk_real s = HK_R(0);
     for (int j = 0; j < n; j++) s = hk_madd(s, a[i * n + j], x[j]);

@@ -247,10 +247,20 @@ typedef double hk_real;
 #else
 #error "HK_SCALAR must be HK_SCALAR_DOUBLE, HK_SCALAR_FLOAT or HK_SCALAR_FIXED"
 #endif
-/** State accumulator (the scalar itself in floating point builds). */
-typedef hk_real hk_acc;
 /** Step-scaled coefficient (the scalar itself in floating point builds). */
 typedef hk_real hk_coef;
+#if HK_SCALAR == HK_SCALAR_FLOAT
+/** State accumulator of the float build: a compensated sum, the value s and the rounding error
+ *  e that s could not hold (|e| <= ulp(s)/2 after every operation), so that increments h*f
+ *  below half an ulp of a slow state still add up. Float operations only (no double, so no
+ *  soft-float on Cortex-M4F): TwoSum (Knuth) for each increment, then Fast2Sum to renormalise. */
+typedef struct hk_acc {
+  float s, e;
+} hk_acc;
+#else
+/** State accumulator (the scalar itself in the double build). */
+typedef hk_real hk_acc;
+#endif
 
 /** A literal as hk_real (an expression). */
 #define HK_R(x) ((hk_real)(x))
@@ -284,6 +294,39 @@ static inline int32_t hk_to_int(hk_real a) {
 static inline hk_real hk_from_double(double d) { return (hk_real)d; }
 static inline double hk_to_double(hk_real a) { return (double)a; }
 
+#if HK_SCALAR == HK_SCALAR_FLOAT
+#define HK_ACC_IS_REAL 0
+/* s + t as (fl(s + t), the exact error), any magnitudes (TwoSum, 6 operations) */
+static inline hk_acc hk__acc_two_sum(float s, float t) {
+  float x = s + t, b = x - s;
+  return (hk_acc){x, (s - (x - b)) + (t - b)};
+}
+/* (s, e) renormalised so that e is below half an ulp of s (Fast2Sum: |s| >= |e| here) */
+static inline hk_acc hk__acc_norm(float s, float e) {
+  float x = s + e;
+  return (hk_acc){x, e - (x - s)};
+}
+static inline hk_acc hk_acc_of(hk_real x) { return (hk_acc){x, 0.0f}; }
+static inline hk_real hk_acc_real(hk_acc a) { return a.s + a.e; }
+/* a + c*k: the product rounded once (relative 6e-8 of an increment), the sum compensated */
+static inline hk_acc hk_acc_madd(hk_acc a, hk_coef c, hk_real k) {
+  hk_acc t = hk__acc_two_sum(a.s, c * k);
+  return hk__acc_norm(t.s, t.e + a.e);
+}
+static inline hk_acc hk_acc_add(hk_acc a, hk_acc b) {
+  hk_acc t = hk__acc_two_sum(a.s, b.s);
+  return hk__acc_norm(t.s, t.e + (a.e + b.e));
+}
+static inline hk_acc hk_acc_sub(hk_acc a, hk_acc b) {
+  hk_acc t = hk__acc_two_sum(a.s, -b.s);
+  return hk__acc_norm(t.s, t.e + (a.e - b.e));
+}
+static inline double hk_acc_to_double(hk_acc a) { return (double)a.s + (double)a.e; }
+static inline hk_acc hk_acc_from_double(double d) {
+  float s = (float)d;
+  return (hk_acc){s, (float)(d - (double)s)};
+}
+#else
 #define HK_ACC_IS_REAL 1
 static inline hk_acc hk_acc_of(hk_real x) { return x; }
 static inline hk_real hk_acc_real(hk_acc a) { return a; }
@@ -292,6 +335,7 @@ static inline hk_acc hk_acc_add(hk_acc a, hk_acc b) { return a + b; }
 static inline hk_acc hk_acc_sub(hk_acc a, hk_acc b) { return a - b; }
 static inline double hk_acc_to_double(hk_acc a) { return (double)a; }
 static inline hk_acc hk_acc_from_double(double d) { return (hk_acc)d; }
+#endif
 static inline hk_coef hk_coef_of(double d) { return (hk_coef)d; }
 static inline hk_real hk_coef_mul(hk_coef c, hk_real k) { return c * k; }
 static inline hk_real hk_coef_madd(hk_real y, hk_coef c, hk_real k) { return y + c * k; }

@@ -394,6 +394,12 @@ void hk_quat_cayley_step_acc(hk_acc q[4], const hk_real w[3], const hk_cayley_co
   for (int i = 0; i < 4; i++) x[i] = hk_acc_real(q[i]);
   hk_real k = hk_mul(hk_sub(HK_R(3), sumsq(x, 4)), HK_R(0.5));
   for (int i = 0; i < 4; i++) q[i] = (hk_acc){hk__acc_sat(hk__rsh(q[i].v * k.v, HK_FIX_FRAC))};
+#elif HK_SCALAR == HK_SCALAR_FLOAT
+  /* the Cayley map renormalises the quaternion each step: nothing small to accumulate */
+  hk_real x[4];
+  for (int i = 0; i < 4; i++) x[i] = hk_acc_real(q[i]);
+  hk_quat_cayley_step(x, w, c->h);
+  for (int i = 0; i < 4; i++) q[i] = hk_acc_of(x[i]);
 #else
   hk_quat_cayley_step(q, w, c->h);
 #endif

@@ -36,7 +36,7 @@ static hk_acc join(hk_real x, int32_t lo) {
   return hk_acc_add(hk_acc_of(x), (hk_acc){lo});
 #else
   (void)lo;
-  return x;
+  return hk_acc_of(x);
 #endif
 }
 

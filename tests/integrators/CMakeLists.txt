@@ -24,3 +24,7 @@ endif()
 if(TEST test_invariants)
   set_tests_properties(test_invariants PROPERTIES LABELS long)
 endif()
+
+# slow states keep their increments: x' = c against 1 + c T for h = 1e-3 .. 1e-6 in the float
+# build's compensated accumulator (double accumulates plainly; fixed exactly in Q31.32)
+hk_add_test(test_accumulate SOURCES test_accumulate.c BUILDS float)

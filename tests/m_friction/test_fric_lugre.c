@@ -165,7 +165,9 @@ static void test_stiff(void **state) {
   hk_sys_set_input(&hk_mt_sys, 0, hk_from_double(vconst));
   for (k = 0; k < 1000; k++) assert_int_equal(hk_sys_step(&hk_mt_sys), HK_OK);
   hk_sys_update_outputs(&hk_mt_sys);
-  hk_assert_close(hk_to_double(hk_sys_get_output(&hk_mt_sys, 0)), stribeck(LIT, 1.0) + LIT[2], HK_TOL(1e-9, 1e-5, 0));
+  /* float: F carries sigma_1 dz/dt, and one ulp of z* (per-unit 0.67) moves dz/dt by sigma_0/g
+   * times it: 316 * 1e5 * 6e-8 * 1.5e-5 = 3e-5 N a view step, the floor of this output */
+  hk_assert_close(hk_to_double(hk_sys_get_output(&hk_mt_sys, 0)), stribeck(LIT, 1.0) + LIT[2], HK_TOL(1e-9, 2e-4, 0));
 #endif
 }
 

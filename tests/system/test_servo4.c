@@ -130,7 +130,7 @@ static uint64_t fnv1a(const void *p, size_t n) {
 #if HK_SCALAR == HK_SCALAR_DOUBLE
 #define HASH_REF 0xa9a3083915690dafull
 #elif HK_SCALAR == HK_SCALAR_FLOAT
-#define HASH_REF 0x8ab0fded309c5016ull
+#define HASH_REF 0x8f8bb77d7270ef7dull /* compensated accumulator (hk_real.h) */
 #elif HK_FIX_FRAC == 16
 #define HASH_REF 0xb1d504f1a149e362ull
 #else
