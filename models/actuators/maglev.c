@@ -104,7 +104,7 @@ static double xscale(const void *inst, int i) {
 const hk_model_class hk_maglev_class = {
     HK_MODEL_BASE(maglev, maglev),
     HK_MODEL_FUNCS(maglev),
-    .section = "§3.7.9 (E14)",
+    .section = "§3.7.9",
     .header = "actuators/maglev.h",
     .init = init,
     .start = start,

@@ -58,7 +58,7 @@ static double xscale(const void *inst, int i) {
 const hk_model_class hk_voice_coil_class = {
     HK_MODEL_BASE(voice_coil, voice_coil),
     HK_MODEL_FUNCS(voice_coil),
-    .section = "§3.7.10 (E15)",
+    .section = "§3.7.10",
     .header = "actuators/voice_coil.h",
     .init = init,
     .partials = partials,

@@ -136,7 +136,7 @@ const hk_model_class hk_quat_kin_class = {
     .name = "quat_kin", .cname = NULL, .size = sizeof(hk_quat_kin_m),
     HK_MODEL_COUNTS(quat_kin),
     HK_MODEL_FUNCS(quat_kin_m),
-    .section = "§6.9.5-6.9.6, §14.9 (catalogue ch6-13 §2.3-2.4, 2.7)",
+    .section = "§6.9.5-6.9.6, §14.9",
     .header = "attitude/quat_kin.h",
     .init = init,
     .partials = partials,

@@ -48,7 +48,7 @@ static double energy(const void *inst, const hk_real *x, const int32_t *d) {
 const hk_model_class hk_rigid_body_class = {
     HK_MODEL_BASE(rigid_body, rigid_body),
     HK_MODEL_FUNCS(rigid_body),
-    .section = "§7.3.9, §8.5.2 (ch6-13 §3.2)",
+    .section = "§7.3.9, §8.5.2",
     .header = "attitude/rigid_body.h",
     .init = init,
     .partials = partials,

@@ -72,7 +72,7 @@ static double energy(const void *inst, const hk_real *x, const int32_t *d) {
 const hk_model_class hk_rigid_body6_class = {
     HK_MODEL_BASE(rigid_body6, rigid_body6),
     HK_MODEL_FUNCS(rigid_body6),
-    .section = "§7.3 (ch6-13 §3.1)",
+    .section = "§7.3",
     .header = "attitude/rigid_body6.h",
     .feedthrough = feed,
     .init = init,

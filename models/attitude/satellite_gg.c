@@ -109,7 +109,7 @@ static double xscale(const void *inst, int i) {
 const hk_model_class hk_satellite_gg_class = {
     HK_MODEL_BASE(satellite_gg, satellite_gg),
     HK_MODEL_FUNCS(satellite_gg),
-    .section = "§8.9.4-8.9.5 (ch6-13 §3.3)",
+    .section = "§8.9.4-8.9.5",
     .header = "attitude/satellite_gg.h",
     .init = init,
     .partials = partials,

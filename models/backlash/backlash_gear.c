@@ -65,7 +65,7 @@ static double xscale(const void *inst, int i) {
 const hk_model_class hk_backlash_gear_class = {
     HK_MODEL_BASE(backlash_gear, backlash_gear),
     HK_MODEL_FUNCS(backlash_gear),
-    .section = "§3.6.2 (E10)",
+    .section = "§3.6.2",
     .header = "backlash/backlash_gear.h",
     .init = init,
     .partials = partials,

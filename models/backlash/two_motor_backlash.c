@@ -73,7 +73,7 @@ static double xscale(const void *inst, int i) {
 const hk_model_class hk_two_motor_backlash_class = {
     HK_MODEL_BASE(two_motor_backlash, two_motor_backlash),
     HK_MODEL_FUNCS(two_motor_backlash),
-    .section = "§3.6.4 (E12)",
+    .section = "§3.6.4",
     .header = "backlash/two_motor_backlash.h",
     .init = init,
     .partials = partials,

@@ -44,7 +44,7 @@ static void partials(const void *inst, const hk_real *x, const int32_t *d, const
 const hk_model_class hk_hbridge_class = {
     HK_MODEL_BASE(hbridge, hbridge),
     .outputs = hk_hbridge_outputs_,
-    .section = "test-bench drive feeding E5 (§3.3): averaged PWM",
+    .section = "test-bench drive feeding the DC motor of §3.3: averaged PWM",
     .header = "drives/hbridge.h",
     .feedthrough = ft,
     .init = init,

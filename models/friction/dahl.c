@@ -56,7 +56,7 @@ static double xscale(const void *inst, int i) {
 
 #define HK_DAHL_CLASS(NAME, INIT)                                                                \
   {                                                                                            \
-    HK_MODEL_BASE(NAME, dahl), HK_MODEL_FUNCS(dahl), .section = "§5.3.2-5.3.3 (F4)",           \
+    HK_MODEL_BASE(NAME, dahl), HK_MODEL_FUNCS(dahl), .section = "§5.3.2-5.3.3",           \
     .header = "friction/dahl.h", .init = INIT, .partials = partials, .energy = energy, .xscale = xscale, \
   }
 

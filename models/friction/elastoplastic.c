@@ -54,7 +54,7 @@ static double xscale(const void *inst, int i) {
 
 #define HK_EP_CLASS(NAME, INIT)                                                                       \
   {                                                                                                 \
-    HK_MODEL_BASE(NAME, elastoplastic), HK_MODEL_FUNCS(elastoplastic), .section = "§5.3.6-5.3.7 (F7)", \
+    HK_MODEL_BASE(NAME, elastoplastic), HK_MODEL_FUNCS(elastoplastic), .section = "§5.3.6-5.3.7", \
     .header = "friction/elastoplastic.h", .feedthrough = feed, .init = INIT, .partials = partials,  \
     .energy = energy, .xscale = xscale,                                                             \
   }

@@ -35,7 +35,7 @@ HK_MODEL_Y_SHIM(friction_map)
 
 #define HK_FMAP_CLASS(NAME, INIT)                                                                  \
   {                                                                                              \
-    HK_MODEL_BASE(NAME, friction_map), .section = "§5.2.1-5.2.2 (F1)", .header = "friction/friction_map.h", \
+    HK_MODEL_BASE(NAME, friction_map), .section = "§5.2.1-5.2.2", .header = "friction/friction_map.h", \
     .feedthrough = feed, .init = INIT, .outputs = hk_friction_map_outputs_,                      \
   }
 

@@ -80,7 +80,7 @@ static double energy(const void *inst, const hk_real *x, const int32_t *d) {
 
 #define HK_KARNOPP_CLASS(NAME, INIT)                                                                 \
   {                                                                                                \
-    HK_MODEL_BASE(NAME, karnopp), HK_MODEL_FUNCS(karnopp), .section = "§5.2.3, §5.2.5-5.2.7 (F3)", \
+    HK_MODEL_BASE(NAME, karnopp), HK_MODEL_FUNCS(karnopp), .section = "§5.2.3, §5.2.5-5.2.7", \
     .header = "friction/karnopp.h", .feedthrough = feed, .init = INIT, .partials = partials,       \
     .update = update, .energy = energy,                                                            \
   }

@@ -41,7 +41,7 @@ static double xscale(const void *inst, int i) {
 
 #define HK_LUGRE_CLASS(NAME, INIT)                                                                    \
   {                                                                                                 \
-    HK_MODEL_BASE(NAME, lugre), HK_MODEL_FUNCS(lugre), .section = "§5.3.4-5.3.5 (F6)",              \
+    HK_MODEL_BASE(NAME, lugre), HK_MODEL_FUNCS(lugre), .section = "§5.3.4-5.3.5",              \
     .header = "friction/lugre.h", .feedthrough = feed, .init = INIT, .partials = partials, .energy = energy, \
     .xscale = xscale,                                                                               \
   }

@@ -70,7 +70,7 @@ static double xscale(const void *inst, int i) {
 #define HK_LUGRE_STEP_CLASS(NAME, INIT)                                                                \
   {                                                                                                  \
     HK_MODEL_BASE(NAME, lugre_step), HK_MODEL_FUNCS(lugre_step),                                     \
-    .section = "§5.3.4-5.3.5 (F6), step-fitted bristle rate", .header = "friction/lugre_step.h",     \
+    .section = "§5.3.4-5.3.5, step-fitted bristle rate", .header = "friction/lugre_step.h",     \
     .feedthrough = feed, .init = INIT, .partials = partials, .energy = energy, .xscale = xscale,     \
     .set_step = set_step,                                                                            \
   }

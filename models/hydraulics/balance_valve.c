@@ -50,7 +50,7 @@ static void partials(const void *inst, const hk_real *x, const int32_t *d, const
 
 const hk_model_class hk_balance_valve_class = {
     HK_MODEL_BASE(balance_valve, balance_valve),
-    .section = "§4.2.9 (H7)",
+    .section = "§4.2.9",
     .header = "hydraulics/balance_valve.h",
     .feedthrough = ft,
     .init = init,

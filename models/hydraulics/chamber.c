@@ -53,7 +53,7 @@ double hk_chamber_mass_added(const hk_chamber *p, const hk_real *x) {
 const hk_model_class hk_chamber_class = {
     HK_MODEL_BASE(chamber, chamber),
     HK_MODEL_FUNCS(chamber),
-    .section = "§4.3.1 (H8)",
+    .section = "§4.3.1",
     .header = "hydraulics/chamber.h",
     .init = init,
     .partials = partials,

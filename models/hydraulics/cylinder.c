@@ -134,7 +134,7 @@ static double xscale(const void *inst, int i) {
 const hk_model_class hk_cylinder_class = {
     HK_MODEL_BASE(cylinder, cylinder),
     HK_MODEL_FUNCS(cylinder),
-    .section = "§4.3.4 (H10)",
+    .section = "§4.3.4",
     .header = "hydraulics/cylinder.h",
     .init = init,
     .partials = partials,
@@ -146,7 +146,7 @@ const hk_model_class hk_cylinder_class = {
 const hk_model_class hk_cylinder_sym_class = {
     HK_MODEL_BASE(cylinder_sym, cylinder),
     HK_MODEL_FUNCS(cylinder),
-    .section = "§4.3.4 (H10)",
+    .section = "§4.3.4",
     .header = "hydraulics/cylinder.h",
     .init = init_sym,
     .partials = partials,

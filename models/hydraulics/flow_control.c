@@ -85,7 +85,7 @@ static double xscale(const void *inst, int i) { return i == 1 ? ((const hk_flow_
 const hk_model_class hk_flow_control_class = {
     HK_MODEL_BASE(flow_control, flow_control),
     HK_MODEL_FUNCS(flow_control),
-    .section = "§4.2.8 (H6)",
+    .section = "§4.2.8",
     .header = "hydraulics/flow_control.h",
     .feedthrough = ft,
     .init = init,

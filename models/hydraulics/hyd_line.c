@@ -87,7 +87,7 @@ static double energy(const void *inst, const hk_real *x, const int32_t *d) {
   const hk_model_class hk_hyd_line_##f##_class = { \
       HK_MODEL_BASE(hyd_line_##f, hyd_line_##f),   \
       HK_MODEL_FUNCS(hyd_line_##f),                \
-      .section = "§4.6 (H14)",                     \
+      .section = "§4.6",                     \
       .header = "hydraulics/hyd_line.h",           \
       .init = init_##f,                            \
       .partials = partials,                        \

@@ -74,7 +74,7 @@ static double xscale(const void *inst, int i) {
 const hk_model_class hk_hyd_motor_class = {
     HK_MODEL_BASE(hyd_motor, hyd_motor),
     HK_MODEL_FUNCS(hyd_motor),
-    .section = "§4.3.2 (H9)",
+    .section = "§4.3.2",
     .header = "hydraulics/hyd_motor.h",
     .init = init,
     .partials = partials,

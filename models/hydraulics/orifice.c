@@ -36,7 +36,7 @@ static void partials(const void *inst, const hk_real *x, const int32_t *d, const
 
 const hk_model_class hk_orifice_class = {
     HK_MODEL_BASE(orifice, orifice),
-    .section = "§4.2.3 (H2)",
+    .section = "§4.2.3",
     .header = "hydraulics/orifice.h",
     .feedthrough = ft,
     .init = init,
@@ -46,7 +46,7 @@ const hk_model_class hk_orifice_class = {
 
 const hk_model_class hk_orifice_turb_class = {
     HK_MODEL_BASE(orifice_turb, orifice_turb),
-    .section = "§4.2.2 (H1)",
+    .section = "§4.2.2",
     .header = "hydraulics/orifice.h",
     .feedthrough = ft,
     .init = init,

@@ -72,7 +72,7 @@ static double xscale(const void *inst, int i) {
 const hk_model_class hk_pump_drive_class = {
     HK_MODEL_BASE(pump_drive, pump_drive),
     HK_MODEL_FUNCS(pump_drive),
-    .section = "§4.4.5, §4.7.2 (H12)",
+    .section = "§4.4.5, §4.7.2",
     .header = "hydraulics/pump_drive.h",
     .init = init,
     .partials = partials,

@@ -53,7 +53,7 @@ static double xscale(const void *inst, int i) { return i == 1 ? ((const hk_servo
 const hk_model_class hk_servo_valve_class = {
     HK_MODEL_BASE(servo_valve, servo_valve),
     HK_MODEL_FUNCS(servo_valve),
-    .section = "spool stage for §4.2 (H3-H5)",
+    .section = "spool stage for the valves of §4.2",
     .header = "hydraulics/servo_valve.h",
     .init = init,
     .partials = partials,

@@ -49,7 +49,7 @@ static void partials(const void *inst, const hk_real *x, const int32_t *d, const
 
 const hk_model_class hk_valve4_class = {
     HK_MODEL_BASE(valve4, valve4),
-    .section = "§4.2.4-4.2.7 (H3, H4, H5)",
+    .section = "§4.2.4-4.2.7",
     .header = "hydraulics/valve4.h",
     .feedthrough = ft,
     .init = init,

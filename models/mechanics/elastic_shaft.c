@@ -37,7 +37,7 @@ static double energy(const void *inst, const hk_real *x, const int32_t *d) {
 const hk_model_class hk_elastic_shaft_class = {
     HK_MODEL_BASE(elastic_shaft, elastic_shaft),
     HK_MODEL_FUNCS(elastic_shaft),
-    .section = "§3.5.2 (E7)",
+    .section = "§3.5.2",
     .header = "mechanics/elastic_shaft.h",
     .feedthrough = feed,
     .init = init,

@@ -24,7 +24,7 @@ static void partials(const void *inst, const hk_real *x, const int32_t *d, const
 const hk_model_class hk_gear_class = {
     HK_MODEL_BASE(gear, gear),
     .outputs = hk_gear_outputs_,
-    .section = "§3.2.3 (E2)",
+    .section = "§3.2.3",
     .header = "mechanics/gear.h",
     .feedthrough = feed,
     .init = init,

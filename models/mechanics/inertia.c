@@ -36,7 +36,7 @@ static double energy(const void *inst, const hk_real *x, const int32_t *d) {
 const hk_model_class hk_inertia_class = {
     HK_MODEL_BASE(inertia, inertia),
     HK_MODEL_FUNCS(inertia),
-    .section = "§3.2.2 (E1)",
+    .section = "§3.2.2",
     .header = "mechanics/inertia.h",
     .init = init,
     .partials = partials,

@@ -24,7 +24,7 @@ static void partials(const void *inst, const hk_real *x, const int32_t *d, const
 const hk_model_class hk_rack_pinion_class = {
     HK_MODEL_BASE(rack_pinion, rack_pinion),
     .outputs = hk_rack_pinion_outputs_,
-    .section = "§3.2.5 (E3)",
+    .section = "§3.2.5",
     .header = "mechanics/rack_pinion.h",
     .feedthrough = feed,
     .init = init,

@@ -44,7 +44,7 @@ static double energy(const void *inst, const hk_real *x, const int32_t *d) {
 const hk_model_class hk_rigid_shaft_class = {
     HK_MODEL_BASE(rigid_shaft, rigid_shaft),
     HK_MODEL_FUNCS(rigid_shaft),
-    .section = "§3.2.2 (E1)",
+    .section = "§3.2.2",
     .header = "mechanics/rigid_shaft.h",
     .init = init,
     .partials = partials,

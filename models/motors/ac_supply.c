@@ -36,7 +36,7 @@ static void update(const void *inst, hk_real *x, int32_t *d, const hk_real *u) {
 const hk_model_class hk_ac_supply_class = {
     HK_MODEL_BASE(ac_supply, ac_supply),
     HK_MODEL_FUNCS(ac_supply),
-    .section = "§3.9 (3.292) (E20/E21 excitation)",
+    .section = "§3.9, eq (3.292)",
     .header = "motors/ac_supply.h",
     .feedthrough = feedthrough,
     .init = init,

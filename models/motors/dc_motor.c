@@ -66,7 +66,7 @@ static double xscale(const void *inst, int i) { return hk_dc_armature_xscale(&((
 const hk_model_class hk_dc_motor_class = {
     HK_MODEL_BASE(dc_motor, dc_motor),
     HK_MODEL_FUNCS(dc_motor),
-    .section = "§3.3 (E5)",
+    .section = "§3.3",
     .header = "motors/dc_motor.h",
     .init = init,
     .partials = partials,

@@ -96,7 +96,7 @@ static double xscale_l(const void *inst, int i) {
 const hk_model_class hk_dc_motor_current_class = {
     HK_MODEL_BASE(dc_motor_current, dc_motor_current),
     HK_MODEL_FUNCS(dc_motor_current),
-    .section = "§3.4 (E6)",
+    .section = "§3.4",
     .header = "motors/dc_motor_current.h",
     .init = init_ideal,
     .partials = partials_i,
@@ -108,7 +108,7 @@ const hk_model_class hk_dc_motor_current_class = {
 const hk_model_class hk_dc_motor_current_lag_class = {
     HK_MODEL_BASE(dc_motor_current_lag, dc_motor_current_lag),
     HK_MODEL_FUNCS(dc_motor_current_lag),
-    .section = "§3.4 (E6), current loop with lag T_i",
+    .section = "§3.4, current loop with lag T_i",
     .header = "motors/dc_motor_current.h",
     .init = init_lag,
     .partials = partials_l,

@@ -56,7 +56,7 @@ static double xscale(const void *inst, int i) {
 const hk_model_class hk_dc_motor_field_class = {
     HK_MODEL_BASE(dc_motor_field, dc_motor_field),
     HK_MODEL_FUNCS(dc_motor_field),
-    .section = "§3.8.1-3.8.2 (E18)",
+    .section = "§3.8.1-3.8.2",
     .header = "motors/dc_motor_field.h",
     .init = init,
     .partials = partials,

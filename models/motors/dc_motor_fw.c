@@ -64,7 +64,7 @@ static double xscale(const void *inst, int i) { return hk_dc_armature_xscale(&((
 const hk_model_class hk_dc_motor_fw_class = {
     HK_MODEL_BASE(dc_motor_fw, dc_motor_fw),
     HK_MODEL_FUNCS(dc_motor_fw),
-    .section = "§3.8.3 (E19)",
+    .section = "§3.8.3",
     .header = "motors/dc_motor_fw.h",
     .init = init,
     .partials = partials,

@@ -183,7 +183,7 @@ static double energy(const void *inst, const hk_real *x, const int32_t *d) {
 const hk_model_class hk_induction_motor_class = {
     HK_MODEL_BASE(induction_motor, induction_motor),
     HK_MODEL_FUNCS(induction_motor),
-    .section = "§3.10 (E21)",
+    .section = "§3.10",
     .header = "motors/induction_motor.h",
     .init = init,
     .partials = partials,
@@ -195,7 +195,7 @@ const hk_model_class hk_induction_motor_class = {
 const hk_model_class hk_induction_motor_el_class = {
     HK_MODEL_BASE(induction_motor_el, induction_motor_el),
     HK_MODEL_FUNCS(induction_motor_el),
-    .section = "§3.10 (E21), electrical part",
+    .section = "§3.10, electrical part",
     .header = "motors/induction_motor.h",
     .init = init_el,
     .partials = partials_el,

@@ -96,7 +96,7 @@ static double xscale(const void *inst, int i) {
 const hk_model_class hk_ball_beam_class = {
     HK_MODEL_BASE(ball_beam, ball_beam),
     HK_MODEL_FUNCS(ball_beam),
-    .section = "§7.4, §7.9.4, §8.2.6 (ch6-13 §3.4)",
+    .section = "§7.4, §7.9.4, §8.2.6",
     .header = "rigs/ball_beam.h",
     .init = init,
     .partials = partials,

@@ -12,7 +12,7 @@ static hk_status init(void *inst, const double *p, hk_msg *msg) {
 
 const hk_model_class hk_cart_double_pendulum_class = {
     HK_MODEL_BASE(cart_double_pendulum, cart_double_pendulum),
-    .section = "§7.5.2 (ch6-13 §3.5)",
+    .section = "§7.5.2",
     .header = "rigs/cart_double_pendulum.h",
     .init = init,
     .outputs = hk_rig_cart_cls_outputs,

@@ -11,7 +11,7 @@ static hk_status init(void *inst, const double *p, hk_msg *msg) {
 
 const hk_model_class hk_cart_pendulum_class = {
     HK_MODEL_BASE(cart_pendulum, cart_pendulum),
-    .section = "§7.5.1 (ch6-13 §3.5)",
+    .section = "§7.5.1",
     .header = "rigs/cart_pendulum.h",
     .init = init,
     .outputs = hk_rig_cart_cls_outputs,

@@ -102,7 +102,7 @@ static double xscale(const void *inst, int i) {
 const hk_model_class hk_furuta_class = {
     HK_MODEL_BASE(furuta, furuta),
     HK_MODEL_FUNCS(furuta),
-    .section = "§7.6 (ch6-13 §3.6)",
+    .section = "§7.6",
     .header = "rigs/furuta.h",
     .init = init,
     .partials = partials,

@@ -142,7 +142,7 @@ static double energy(const void *inst, const hk_real *x, const int32_t *d) {
 const hk_model_class hk_two_link_class = {
     HK_MODEL_BASE(two_link, two_link),
     HK_MODEL_FUNCS(two_link),
-    .section = "§7.9.7, §8.2.10 (ch6-13 §3.7-§3.8)",
+    .section = "§7.9.7, §8.2.10",
     .header = "rigs/two_link.h",
     .init = init,
     .partials = partials,
@@ -153,7 +153,7 @@ const hk_model_class hk_two_link_class = {
 const hk_model_class hk_two_link_rne_class = {
     HK_MODEL_BASE(two_link_rne, two_link_rne),
     HK_MODEL_FUNCS(two_link_rne),
-    .section = "§7.10 (ch6-13 §3.9)",
+    .section = "§7.10",
     .header = "rigs/two_link.h",
     .init = init,
     .partials = partials,

@@ -112,7 +112,7 @@ static void partials(const void *inst, const hk_real *x, const int32_t *d, const
 const hk_model_class hk_encoder_class = {
     HK_MODEL_BASE(encoder, encoder),
     .outputs = hk_encoder_outputs_,
-    .section = "test-bench sensor (angle in turns: catalogue §0.2 item 7)",
+    .section = "test-bench sensor (angle held in turns)",
     .header = "sensors/encoder.h",
     .init = init,
     .partials = partials,

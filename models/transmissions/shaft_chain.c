@@ -82,7 +82,7 @@ static double xscale(const void *inst, int i) {
 const hk_model_class hk_shaft_chain_class = {
     HK_MODEL_BASE(shaft_chain, shaft_chain),
     HK_MODEL_FUNCS(shaft_chain),
-    .section = "§3.5.6 (E8)",
+    .section = "§3.5.6",
     .header = "transmissions/shaft_chain.h",
     .init = init,
     .partials = partials,

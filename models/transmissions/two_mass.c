@@ -55,7 +55,7 @@ static double xscale(const void *inst, int i) {
 const hk_model_class hk_two_mass_class = {
     HK_MODEL_BASE(two_mass, two_mass),
     HK_MODEL_FUNCS(two_mass),
-    .section = "§3.5.1-3.5.5 (E7)",
+    .section = "§3.5.1-3.5.5",
     .header = "transmissions/two_mass.h",
     .init = init,
     .partials = partials,

@@ -61,7 +61,7 @@ static double xscale(const void *inst, int i) {
 const hk_model_class hk_two_motor_load_class = {
     HK_MODEL_BASE(two_motor_load, two_motor_load),
     HK_MODEL_FUNCS(two_motor_load),
-    .section = "§3.5.7-3.5.8 (E9)",
+    .section = "§3.5.7-3.5.8",
     .header = "transmissions/two_motor_load.h",
     .init = init,
     .partials = partials,

@@ -141,6 +141,11 @@ static void an_inconsistent_class_is_rejected(void **state) {
   assert_int_equal(hk_cc_tables(&c, &m), 1);
   assert_non_null(strstr(m.text, "the count is short"));
   c = bad_class();
+  /* a section citing a catalogue item instead of the book */
+  c.section = "§3.3 (E5)";
+  assert_int_equal(hk_cc_tables(&c, &m), 1);
+  assert_non_null(strstr(m.text, "catalogue item number"));
+  c = bad_class();
   /* a nominal parameter outside its own range */
   c.p = bad_p_nom;
   assert_int_equal(hk_cc_tables(&c, &m), 1);

@@ -49,8 +49,16 @@ int hk_cc_tables(const hk_model_class *c, hk_msg *msg) {
         return hk_msgf(msg, "%s: output %s feeds through from an input beyond its %d", c->name, c->y[i].name, c->nu),
                1;
   /* cname may be NULL: the class then has no inline functions for hilkit compose */
-  if (c->name && c->header && c->section && c->size > 0) return 0;
-  return hk_msgf(msg, "%s: name, header, section and size are all required", c->name ? c->name : "?"), 1;
+  if (!(c->name && c->header && c->section && c->size > 0))
+    return hk_msgf(msg, "%s: name, header, section and size are all required", c->name ? c->name : "?"), 1;
+  /* the section cites the book, never an internal catalogue's item numbers ("(E5)", "(H3)") */
+  const char *s = c->section;
+  if (strstr(s, "catalogue") || strstr(s, "ch6-13"))
+    return hk_msgf(msg, "%s: section \"%s\" cites a catalogue, not the book", c->name, s), 1;
+  for (; *s; s++)
+    if (s[0] == '(' && (s[1] == 'E' || s[1] == 'H' || s[1] == 'F') && s[2] >= '0' && s[2] <= '9')
+      return hk_msgf(msg, "%s: section \"%s\" cites a catalogue item number", c->name, c->section), 1;
+  return 0;
 }
 
 /* ---- parameters ------------------------------------------------------------------------ */

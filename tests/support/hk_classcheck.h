@@ -2,7 +2,8 @@
  * returning a verdict and a message instead of asserting, so that a test can also show them
  * rejecting a class built to be inconsistent.
  *   hk_cc_tables       the counts against the tables: n named entries then the end marker
- *                      (HK_MODEL_TABLES), names unique per kind, min <= nominal <= max, scale > 0
+ *                      (HK_MODEL_TABLES), names unique per kind, min <= nominal <= max, scale > 0,
+ *                      a section that cites the book by section, no catalogue item numbers
  *   hk_cc_params       every parameter refused just below its min and just above its max, with
  *                      a message naming it; the nominal set accepted
  *   hk_cc_feedthrough  an output whose mask bit for input k is clear does not move when input k
