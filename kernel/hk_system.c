@@ -57,6 +57,16 @@ int hk_sys_find_state(const hk_system *s, const char *dotted) {
   return k < 0 ? -1 : s->m[m].x0 + k;
 }
 
+int hk_sys_find_dstate(const hk_system *s, const char *dotted) {
+  const char *v;
+  int m = split(s, dotted, &v);
+  if (m < 0) return -1;
+  const hk_model_class *c = s->m[m].cls;
+  for (int k = 0; k < c->nd; k++)
+    if (strcmp(c->d_names[k], v) == 0) return s->m[m].d0 + k;
+  return -1;
+}
+
 int hk_sys_find_param(const hk_system *s, const char *dotted) {
   const char *v;
   int m = split(s, dotted, &v);

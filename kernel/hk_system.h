@@ -170,6 +170,9 @@ int hk_sys_find_input(const hk_system *s, const char *name);
 int hk_sys_find_output(const hk_system *s, const char *name);
 /** Index of state "a.x" in the state vector, or -1. */
 int hk_sys_find_state(const hk_system *s, const char *dotted);
+/** Index of discrete state "a.d" (a revolution counter, a stick flag, a mode: the class's
+ *  d_names) in the discrete state vector, or -1. */
+int hk_sys_find_dstate(const hk_system *s, const char *dotted);
 /** Index of signal "a.y" (a model output), or -1. */
 int hk_sys_find_signal(const hk_system *s, const char *dotted);
 /** SI range [lo, hi] external input e may take: the intersection of the metadata ranges of
@@ -197,6 +200,8 @@ static inline double hk_sys_get_output_si(const hk_system *s, int i) {
 static inline hk_real hk_sys_signal(const hk_system *s, int i) { return s->sig[i]; }
 /** State i (per-unit value). */
 static inline hk_real hk_sys_state(const hk_system *s, int i) { return s->x[i]; }
+/** Discrete state i (hk_sys_find_dstate). */
+static inline int32_t hk_sys_dstate(const hk_system *s, int i) { return s->d[i]; }
 /** Time of the current state: t0 + n*h. */
 static inline double hk_sys_time(const hk_system *s) { return s->t0 + (double)s->n * s->h; }
 
