@@ -1,4 +1,4 @@
-/* hk_integrator.c - fixed-step integrators. Tableaux from integrators-ch14.md §2 (corrected). */
+/* hk_integrator.c - fixed-step integrators. Tableaux from the book's ch. 14 (errata corrected). */
 #include "hk_integrator.h"
 
 #include <string.h>

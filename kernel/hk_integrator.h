@@ -1,5 +1,5 @@
-/* hk_integrator.h - fixed-step integrators (Egeland & Gravdahl ch. 14, tableaux as corrected in
- * integrators-ch14.md §6).
+/* hk_integrator.h - fixed-step integrators (Egeland & Gravdahl ch. 14, tableaux with the
+ * book's errata corrected).
  *
  * An integrator advances x' = f(x) by one step h with a bounded, known amount of work; there is
  * no step-size control and no rejected step. Implicit methods run at most `newton_max`
@@ -13,7 +13,7 @@
  *
  * Worst-case work per step (n states; J = one Jacobian: analytic, or n extra f by differences;
  * LU(m) = one dense LU of an m x m matrix; K = newton_max):
- *   method             f evals   Jacobians  LU        solves   seed section
+ *   method             f evals   Jacobians  LU        solves   book section
  *   euler              1         0          0         0        §14.3.1 (14.44)
  *   heun               2         0          0         0        §14.3.2 improved Euler (14.65-14.67)
  *   midpoint           2         0          0         0        §14.3.3 modified Euler (14.80-14.82)
@@ -24,7 +24,7 @@
  *   implicit_midpoint  1+K       1          LU(n)     K        §14.5.5 (14.134), Gauss order 2
  *   radau3             1+2K      1          LU(2n)    K        §14.5.8 Radau IIA order 3
  *   rosenbrock2        2         1          LU(n)     2        §14.10 Wolfbrandt, L-stable, order 2
- *   verlet             3         0          0         0        Stormer-Verlet (velocity form), not in the seed
+ *   verlet             3         0          0         0        Stormer-Verlet (velocity form), not in the book
  * The Jacobian and LU columns drop to 1/jac_reuse per step with reuse. f evals include the one
  * at the step's start (the Newton predictor and the base of finite differences). Implicit
  * methods iterate on the stage derivatives K (x1 = x + h sum b_i K_i), not on the increments,

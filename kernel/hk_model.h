@@ -1,6 +1,6 @@
 /* hk_model.h - the model interface: a constant class descriptor plus caller-owned instances.
  *
- * A model states physics only. Its class is a constant descriptor: name, seed section, counts,
+ * A model states physics only. Its class is a constant descriptor: name, book section, counts,
  * a metadata table for every state, input, output and parameter, which outputs feed through
  * directly from which inputs, and functions. The kernel does everything else: storage,
  * ordering, stepping, parameter validation against the metadata, faults.
@@ -85,7 +85,7 @@ typedef hk_status (*hk_setstep_fn)(void *inst, double h, hk_msg *msg);
 /** A model class: constant, shared by all instances. */
 typedef struct hk_model_class {
   const char *name;           /**< e.g. "dc_motor" */
-  const char *section;        /**< seed section and catalogue id, e.g. "§3.3 (E5)" */
+  const char *section;        /**< book section, e.g. "§3.3" */
   const char *header;         /**< its header under models/, e.g. "motors/dc_motor.h" */
   const char *cname;          /**< C stem: type hk_<cname>, inline hk_<cname>_y and hk_<cname>_dx */
   uint8_t nx, nu, ny, np, nd; /**< counts: states, inputs, outputs, parameters, discrete states */

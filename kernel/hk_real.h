@@ -10,7 +10,7 @@
  *   [-INT32_MAX, INT32_MAX]; INT32_MIN is never produced, so no legal value doubles as an
  *   overflow marker (libfixmath's 0x80000000 flaw);
  * - every saturation, division by zero and domain error is counted in hk_num_counters;
- * - why Q15.16: per-unit states stay within about +-20 (models-ch3-5.md §0.3: stall current
+ * - why Q15.16: per-unit states stay within about +-20 (the per-unit convention of hk_model.h: stall current
  *   5-20 p.u.), but derivatives of per-unit states with millisecond time constants reach
  *   1e3-1e4 p.u./s, and those are hk_real too. Q15.16 keeps +-32767 for them at a resolution
  *   of 1.5e-5 p.u.; the small increments h*f that states integrate are kept exactly in the

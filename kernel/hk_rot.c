@@ -1,4 +1,4 @@
-/* hk_rot.c - rotations (seed ch. 6.2-6.9, catalogue models-ch6-13.md §1-2). */
+/* hk_rot.c - rotations (the book's ch. 6.2-6.9). */
 #include "hk_rot.h"
 
 #include "hk_math.h"
@@ -354,7 +354,7 @@ void hk_quat_cayley_step(hk_real q[4], const hk_real w[3], hk_real h) {
   hk_quat_kin(q, w, dq);
   for (int i = 0; i < 4; i++) q[i] = hk_madd(hk_mul(a, q[i]), s, dq[i]);
 #if HK_SCALAR != HK_SCALAR_DOUBLE
-  /* the Newton factor (3 - q^T q)/2 for 1/|q| (catalogue §2.4): one rounding per component and
+  /* the Newton factor (3 - q^T q)/2 for 1/|q|: one rounding per component and
    * radial, where a full normalisation rounds twice */
   hk_real k = hk_mul(hk_sub(HK_R(3), sumsq(q, 4)), HK_R(0.5));
   for (int i = 0; i < 4; i++) q[i] = hk_mul(k, q[i]);

@@ -1,7 +1,7 @@
 /* hk_rot.h - rotations: 3-vectors, 3x3 matrices, Euler angles, angle-axis, unit quaternions,
  * and the quaternion kinematics, in every scalar build.
  *
- * Seed ch. 6.2-6.9 (catalogue models-ch6-13.md §1-2). Conventions (catalogue §1.1), fixed here
+ * Book ch. 6.2-6.9. Conventions, fixed here
  * for every caller:
  * - arrays: a vector is hk_real[3]; a 3x3 matrix is hk_real[9], row-major (R[3*i + j] = r_(i+1)(j+1));
  * - a quaternion is hk_real[4] = (eta, eps1, eps2, eps3): scalar part first, eta = cos(theta/2),
@@ -10,14 +10,14 @@
  *   (6.91), and equals (6.166): R = I + 2 eta S(eps) + 2 S(eps) S(eps); R(p (x) q) = R(p) R(q) (6.205);
  * - angles in radians; roll-pitch-yaw R = Rz(yaw) Ry(pitch) Rx(roll) (6.125), vector
  *   (roll, pitch, yaw) = (phi, theta, psi); classical Euler angles R = Rz(psi) Ry(theta) Rz(phi)
- *   ((6.126) corrected, catalogue §7), vector (phi, theta, psi) in the same roles;
+ *   ((6.126) corrected), vector (phi, theta, psi) in the same roles;
  * - body rate w = omega_ab^b: q' = 1/2 q (x) (0, w) (6.326 corrected).
- * Eigen (catalogue §1.10) agrees on the product, R(q) and q*v, but stores (x, y, z, w); its
+ * Eigen agrees on the product, R(q) and q*v, but stores (x, y, z, w); its
  * matrix-to-quaternion may return -q (compare up to sign); eulerAngles(2,1,0) is (yaw, pitch, roll).
  *
  * Fixed point (Q15.16): every quaternion and matrix entry stays in [-1, 1] and every
  * intermediate below 4 in magnitude by construction: Shepperd's branch takes the largest
- * diagonal term, so its divisor is >= 1 (catalogue §6.1 item 5); norms and normalisation
+ * diagonal term, so its divisor is >= 1; norms and normalisation
  * divide by the largest component first, so nothing squares out of range or below resolution;
  * Euler-angle extraction uses atan2 only (no asin/acos), with the cos(pitch) that the gimbal
  * singularity drives to 0 formed without squares. Accuracy is a few LSB (1.5e-5) per call.
@@ -60,7 +60,7 @@ void hk_rot_z(hk_real angle, hk_real R[9]);
 /** Roll-pitch-yaw (6.125): R = Rz(yaw) Ry(pitch) Rx(roll). */
 void hk_rpy_to_rot(hk_real roll, hk_real pitch, hk_real yaw, hk_real R[9]);
 /** rpy = (roll, pitch, yaw) of R, roll and yaw in (-pi, pi], pitch in [-pi/2, pi/2]. At the
- *  singularity (cos pitch = 0, catalogue §2.2) only roll - yaw (pitch = pi/2) or roll + yaw
+ *  singularity (cos pitch = 0) only roll - yaw (pitch = pi/2) or roll + yaw
  *  (pitch = -pi/2) is defined; the result still reproduces R, with yaw from atan2(r21, r11). */
 void hk_rot_to_rpy(const hk_real R[9], hk_real rpy[3]);
 /** Classical (ZYZ) Euler angles, (6.126) corrected: R = Rz(psi) Ry(theta) Rz(phi). */
@@ -75,7 +75,7 @@ void hk_rot_to_zyz(const hk_real R[9], hk_real zyz[3]);
 void hk_angle_axis_to_rot(hk_real angle, const hk_real k[3], hk_real R[9]);
 /** Quaternion (cos(angle/2), k sin(angle/2)) (6.158); k is normalised here (k = 0: identity). */
 void hk_angle_axis_to_quat(hk_real angle, const hk_real k[3], hk_real q[4]);
-/** angle in [0, pi] and unit axis k of q: angle = 2 atan2(|eps|, |eta|) (catalogue §6.1 item 4);
+/** angle in [0, pi] and unit axis k of q: angle = 2 atan2(|eps|, |eta|);
  *  k = (1, 0, 0) at angle 0, where it is undefined. Returns the angle. */
 hk_real hk_quat_to_angle_axis(const hk_real q[4], hk_real k[3]);
 
@@ -92,7 +92,7 @@ void hk_quat_rotate_inv(const hk_real q[4], const hk_real v[3], hk_real out[3]);
 /** R = R(q) (6.166), element form (6.215); q is taken as unit (not normalised here). */
 void hk_quat_to_rot(const hk_real q[4], hk_real R[9]);
 /** q of a rotation matrix by Shepperd's method (6.216)-(6.229) with the symmetric relations the
- *  book omits (catalogue §1.7, §7): the largest of (trace, r11, r22, r33) picks the branch, the
+ *  book omits: the largest of (trace, r11, r22, r33) picks the branch, the
  *  radicand is clamped at 0, eta >= 0, and the result is normalised. */
 void hk_rot_to_quat(const hk_real R[9], hk_real q[4]);
 /** q := q/|q| (6.338), scaled by the largest component first (no overflow, no underflow); a zero
@@ -101,19 +101,19 @@ void hk_quat_normalize(hk_real q[4]);
 /** |q|, scaled by its largest component (no overflow in fixed point). */
 hk_real hk_quat_norm(const hk_real q[4]);
 /** q := -q when eta < 0 (the same rotation, 6.167): for interfaces and comparisons only, never
- *  on an integrated state (catalogue §6.1 item 3). */
+ *  on an integrated state. */
 void hk_quat_canon(hk_real q[4]);
 
 /* ---- other parameterisations (6.7.7-6.7.8) ---- */
 
-/** Rotation vector phi = angle k (the exponential coordinates, |phi| <= pi; not the seed's
+/** Rotation vector phi = angle k (the exponential coordinates, |phi| <= pi; not the book's
  *  "Euler rotation vector" e = k sin(angle), for which see hk_quat_to_euler_vec): the log map
  *  of q, with q canonicalised to eta >= 0 first. */
 void hk_quat_to_rotvec(const hk_real q[4], hk_real phi[3]);
 /** q = exp of the rotation vector: (cos(|phi|/2), phi sin(|phi|/2)/|phi|), any |phi| in range. */
 void hk_rotvec_to_quat(const hk_real phi[3], hk_real q[4]);
-/** The seed's Euler rotation vector e = k sin(angle) = 2 eta eps (6.230), (6.339): an attitude
- *  error measure, ambiguous beyond pi/2 (catalogue §1.8). */
+/** The book's Euler rotation vector e = k sin(angle) = 2 eta eps (6.230), (6.339): an attitude
+ *  error measure, ambiguous beyond pi/2. */
 void hk_quat_to_euler_vec(const hk_real q[4], hk_real e[3]);
 /** e = (r32 - r23, r13 - r31, r21 - r12)/2 (6.234). */
 void hk_rot_to_euler_vec(const hk_real R[9], hk_real e[3]);
@@ -122,7 +122,7 @@ void hk_rot_to_euler_vec(const hk_real R[9], hk_real e[3]);
 void hk_quat_to_rodrigues(const hk_real q[4], hk_real rho[3]);
 /** q = (1, rho)/sqrt(1 + rho^T rho) (6.244), any rho in range. */
 void hk_rodrigues_to_quat(const hk_real rho[3], hk_real q[4]);
-/** The seed's Cayley transform (6.250): R = cay(a) = (I + S(a)/2)(I - S(a)/2)^-1, the rotation
+/** The book's Cayley transform (6.250): R = cay(a) = (I + S(a)/2)(I - S(a)/2)^-1, the rotation
  *  about a/|a| by 2 atan(|a|/2) (so cay(2 rho) is (6.245), (6.251)). */
 void hk_cayley(const hk_real a[3], hk_real R[9]);
 
@@ -133,10 +133,10 @@ void hk_quat_kin(const hk_real q[4], const hk_real w[3], hk_real dq[4]);
 /** dq = q' = 1/2 (0, w_a) (x) q for the rate w_a in reference coordinates (6.326), (6.331)-(6.332). */
 void hk_quat_kin_ref(const hk_real q[4], const hk_real w_a[3], hk_real dq[4]);
 /** One implicit-midpoint step of q' = 1/2 q (x) (0, w) with w held over the step h (14.134): the
- *  Cayley map q := q (x) ((1 - |c|^2), 2c)/(1 + |c|^2), c = h w/4 (catalogue §2.7), orthogonal, so
+ *  Cayley map q := q (x) ((1 - |c|^2), 2c)/(1 + |c|^2), c = h w/4, orthogonal, so
  *  |q| is kept in exact arithmetic without projection or iteration. Double: nothing else (|q|
  *  drifts only by round-off). Float and fixed: followed by the radial Newton factor
- *  (3 - q^T q)/2 for 1/|q| (catalogue §2.4), since their round-off per step (6e-8, 1.5e-5) would
+ *  (3 - q^T q)/2 for 1/|q|, since their round-off per step (6e-8, 1.5e-5) would
  *  otherwise walk |q| away from 1. Fixed: h is an hk_real (quantised to 1.5e-5); use
  *  hk_quat_cayley_step_c or _acc for small steps. */
 void hk_quat_cayley_step(hk_real q[4], const hk_real w[3], hk_real h);

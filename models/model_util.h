@@ -50,7 +50,7 @@ static inline double hk_dpow2_sqrt(double k) {
   return p;
 }
 
-/* ---- wrapped angles (catalogue §0.2 item 7) -------------------------------------------- */
+/* ---- wrapped angles ---------------------------------------------------------------------- */
 
 /** Angle states are kept in turns (scale 2*pi rad) within [-0.5, 0.5), with the whole turns in
  *  an integer discrete state: subtracting one turn is exact in every build, so nothing grows

@@ -1,4 +1,4 @@
-/* maglev.c - seed §3.7.9 (E14). */
+/* maglev.c - the book's §3.7.9. */
 #include "actuators/maglev.h"
 
 #include <math.h>

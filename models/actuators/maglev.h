@@ -1,10 +1,10 @@
 /* maglev.h - magnetic levitation of an iron ball under an electromagnet, voltage input.
  *
- * Seed §3.7.9 (catalogue E14), eqs (3.188)-(3.195):
+ * Book §3.7.9, eqs (3.188)-(3.195):
  *   L(z) = mu_0 A N^2/(z + z_0) (3.188),  F = -(mu_0 A N^2/2) i^2/(z + z_0)^2 (3.189),
  *   m z'' = F + m g (3.191),  L(z) di/dt = -R i + mu_0 A N^2 z' i/(z + z_0)^2 + u (3.192),
  * z the airgap, positive downward; F < 0 pulls the ball up. mu_0 = 4 pi 1e-7 H/m.
- * Per-unit (catalogue E14 fixed-point note), with the design gap z_d; zp, vp, ip are the
+ * Per-unit (for the fixed-point build), with the design gap z_d; zp, vp, ip are the
  * per-unit states:
  *   z = z_b zp, z_b = z_d + z_0;  i = i_d ip, i_d = sqrt(2 m g/(A N^2 mu_0)) (z_d + z_0) (3.194);
  *   z' = v_b vp, v_b = sqrt(g z_b);  w_b = sqrt(g/z_b);  s = zp + z_0/z_b;  L_d = L(z_d):
@@ -14,7 +14,7 @@
  * Ranges: zp in [0, z_f/z_b], |vp| <= 1e3, |ip| <= 1e3 (|ip| <~ 5 in the nominal envelope).
  * States zp [base z_b m], vp [base v_b m/s], ip [base i_d A]; input u [V];
  * outputs z [m], i [A], F [N] (the magnetic force on the ball, negative upward).
- * Stops (not in the book, catalogue E14 gap): the magnet face z = 0 and a floor z = z_f (a
+ * Stops (not in the book): the magnet face z = 0 and a floor z = z_f (a
  * parameter). A ball reaching a stop stays there with zero velocity (a perfectly plastic impact,
  * reset in update, d[0] = -1 on the magnet, +1 on the floor) until the net force pulls it away
  * (decided in update once per step, so the mode is frozen across stages).

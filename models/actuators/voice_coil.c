@@ -1,4 +1,4 @@
-/* voice_coil.c - seed §3.7.10 (E15). */
+/* voice_coil.c - the book's §3.7.10. */
 #include "actuators/voice_coil.h"
 
 #include <math.h>

@@ -1,6 +1,6 @@
 /* voice_coil.h - voice coil actuator (loudspeaker), voltage and external force inputs.
  *
- * Seed §3.7.10 (catalogue E15), eqs (3.197)-(3.201):
+ * Book §3.7.10, eqs (3.197)-(3.201):
  *   lambda = L i + K_e x (3.197), F = K_e i, e = K_e x' (3.199),
  *   m x'' + b x' + k x = K_e i + F_e (3.200, with the external force F_e added),
  *   L di/dt = -R i - K_e x' + u (3.201).
@@ -14,7 +14,7 @@
  * States xp [base x_b m], vp [base v_b m/s], ip [base i_b A]; inputs u [V], F_e [N];
  * outputs x [m], i [A], F [N] (the coil force K_e i).
  * Energy W = L i^2/2 + m (x')^2/2 + k x^2/2, dW/dt = u i - R i^2 - b (x')^2 + F_e x'.
- * Hazards: the electrical pole R/L is far faster than sqrt(k/m) (stiff, like E5): RK4 with
+ * Hazards: the electrical pole R/L is far faster than sqrt(k/m) (stiff, like dc_motor): RK4 with
  * h <~ L/R, or rosenbrock2. Fixed point: R/L, 1/(L i_b), K_e v_b/(L i_b) must stay below 3e4
  * (init refuses naming the coefficient): a coil with L/R below ~0.1 ms needs the float build.
  */

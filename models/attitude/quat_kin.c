@@ -1,4 +1,4 @@
-/* quat_kin.c - seed §6.9.5-6.9.6, §14.9 (catalogue models-ch6-13.md §2.3-2.4, §2.7). */
+/* quat_kin.c - the book's §6.9.5-6.9.6, §14.9. */
 #include "attitude/quat_kin.h"
 
 #include "model_util.h"

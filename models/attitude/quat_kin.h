@@ -1,10 +1,10 @@
 /* quat_kin.h - attitude kinematics in unit quaternions, driven by the body rate.
  *
- * Seed §6.9.5-6.9.6 and §14.9 (catalogue models-ch6-13.md §2.3, §2.4, §2.7; errata §7):
+ * Book §6.9.5-6.9.6 and §14.9:
  *   q' = 1/2 q (x) (0, w)                                        (6.326) corrected, (6.329)-(6.330)
  * with q = (eta, eps1, eps2, eps3) the reference-from-body quaternion (v_ref = R(q) v_body) and w
  * the body rate omega_ab^b. The exact invariant is |q| = 1 (6.335); the parameter `norm` picks
- * how a fixed-step simulation keeps it (catalogue §6.1 item 2):
+ * how a fixed-step simulation keeps it:
  *   norm = 0, Cayley (nominal): the implicit-midpoint (Gauss 2) step with w held over the step,
  *     q := q (x) ((1 - |c|^2), 2c)/(1 + |c|^2), c = h w/4 (hk_quat_cayley_step_acc): orthogonal, so
  *     |q| is kept to round-off without projection or iteration, whatever method the system runs.
@@ -23,18 +23,18 @@
  *     (6.338), (14.251) through the kernel's projection hook.
  *   norm = 2, feedback: q' = 1/2 q (x) (0, w) + (lambda/2)(1 - q^T q) q (6.336), with w^b paired
  *     with +S(eps) as (6.334)/(6.336) must be (erratum), and d(q^T q)/dt = lambda (1 - q^T q) q^T q
- *     ((6.337) corrected: the seed prints lambda/2), so e = 1 - q^T q decays as e' = -lambda e, time
- *     constant 1/lambda (0.01 s at the seed's lambda = 100, L8999). The term is a stiff real pole
- *     -lambda: explicit Euler needs lambda h < 2, RK4 lambda h < 2.785 (catalogue §2.4).
+ *     ((6.337) corrected: the book prints lambda/2), so e = 1 - q^T q decays as e' = -lambda e, time
+ *     constant 1/lambda (0.01 s at the book's lambda = 100). The term is a stiff real pole
+ *     -lambda: explicit Euler needs lambda h < 2, RK4 lambda h < 2.785.
  *     lambda = 0 gives the bare kinematics, which drifts: explicit Euler grows |q| by
- *     sqrt(1 + (h|w|/2)^2) per step, RK4 shrinks it by about (h|w|/2)^6/144 per step (§2.7).
+ *     sqrt(1 + (h|w|/2)^2) per step, RK4 shrinks it by about (h|w|/2)^6/144 per step.
  * States  eta, eps1, eps2, eps3 [1]: the quaternion, |q| = 1 (guard range [-2, 2]).
  * Inputs  w_x, w_y, w_z [rad/s]: body rate, |w| <= 1e3 (fixed: keep h|w| <= 0.1 for the
  *         Cayley step's stated accuracy).
  * Outputs eta, eps1, eps2, eps3 [1] (the state itself, drift visible), and roll, pitch, yaw of
  *         R(q/|q|) = Rz(yaw) Ry(pitch) Rx(roll) (6.125) in turns (scale HK_TURN, unit rad; port
  *         convention): roll, yaw in (-0.5, 0.5], pitch in [-0.25, 0.25]; at pitch = +-0.25 (gimbal
- *         lock, catalogue §2.2) only roll -+ yaw is defined and their partials are set to 0.
+ *         lock) only roll -+ yaw is defined and their partials are set to 0.
  * Parameters norm [-] in {0, 1, 2}; lambda [1/s] in [0, 1e4] (used by norm = 2, nominal 100).
  * Analytic partials: df/dq = S4(w)/2 + (lambda/2)((1 - q^T q) I - 2 q q^T), df/dw = (eta I + S(eps)
  * below -eps^T)/2, zero for the Cayley form (its derivs are zero). No stored energy.

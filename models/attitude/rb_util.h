@@ -1,8 +1,8 @@
 /* rb_util.h - what the rigid-body attitude models share (rigid_body, satellite_gg, rigid_body6).
  *
- * Conventions (catalogue models-ch6-13.md §1.1): q = (eta, eps1, eps2, eps3), scalar first, Hamilton
+ * Conventions (as kernel/hk_rot.h): q = (eta, eps1, eps2, eps3), scalar first, Hamilton
  * product; R(q) maps body to reference coordinates, v_ref = R(q) v_body; angular rates are body
- * rates omega^b, q' = 1/2 q (x) (0, omega^b) ((6.326), catalogue §2.3 with the erratum corrected).
+ * rates omega^b, q' = 1/2 q (x) (0, omega^b) ((6.326) with the erratum corrected).
  *
  * Every helper here is written in the homogeneous quadratic form of R(q),
  *   R(q) v = (eta^2 - eps.eps) v + 2 (eps.v) eps + 2 eta eps x v,

@@ -1,4 +1,4 @@
-/* rigid_body.c - seed §7.3.9 / §8.5.2 (catalogue models-ch6-13.md §3.2). */
+/* rigid_body.c - the book's §7.3.9 / §8.5.2. */
 #include "attitude/rigid_body.h"
 
 #include "model_util.h"

@@ -1,6 +1,6 @@
 /* rigid_body.h - free rigid body: attitude dynamics (Euler's equations) with quaternion kinematics.
  *
- * Seed §7.3.9 / §8.5.2 (catalogue models-ch6-13.md §3.2), eqs (7.103)-(7.106), (8.210):
+ * Book §7.3.9 / §8.5.2, eqs (7.103)-(7.106), (8.210):
  *   J w' = -w x J w + tau,        q' = 1/2 q (x) (0, w)        ((6.326), (6.329)-(6.330), §2.3),
  * w = omega_ib^b the body rate in body axes, q = (eta, eps) scalar first, R(q) body -> reference
  * (v_ref = R(q) v_body, §1.1). J is the full symmetric inertia matrix about the centre of mass

@@ -1,4 +1,4 @@
-/* rigid_body6.c - seed §7.3 (catalogue models-ch6-13.md §3.1). */
+/* rigid_body6.c - the book's §7.3. */
 #include "attitude/rigid_body6.h"
 
 #include "model_util.h"

@@ -1,7 +1,7 @@
 /* rigid_body6.h - 6-DOF rigid body (Newton-Euler) with body-frame force and torque inputs and
  * IMU-like outputs.
  *
- * Seed §7.3 (catalogue models-ch6-13.md §3.1), eqs (7.41)-(7.42), (7.93), (7.103), kinematics (6.326):
+ * Book §7.3, eqs (7.41)-(7.42), (7.93), (7.103), kinematics (6.326):
  *   p' = v,   m v' = R(q) F + m g_ref,   J w' = -w x J w + tau,   q' = 1/2 q (x) (0, w),
  * about the centre of mass; p position and v velocity of the centre of mass in the (inertial)
  * reference frame, z up: g_ref = (0, 0, -g); q body -> reference (v_ref = R(q) v_body, scalar first);

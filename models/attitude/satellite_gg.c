@@ -1,4 +1,4 @@
-/* satellite_gg.c - seed §8.9.4-8.9.5 (catalogue models-ch6-13.md §3.3). */
+/* satellite_gg.c - the book's §8.9.4-8.9.5. */
 #include "attitude/satellite_gg.h"
 
 #include "model_util.h"

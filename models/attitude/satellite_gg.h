@@ -1,7 +1,7 @@
 /* satellite_gg.h - satellite in a circular orbit: attitude relative to the orbit frame with the
  * gravity-gradient torque and a control torque.
  *
- * Seed §8.9.4-8.9.5 (catalogue models-ch6-13.md §3.3), eqs (8.366), (8.372) corrected, (8.386),
+ * Book §8.9.4-8.9.5, eqs (8.366), (8.372) corrected, (8.386),
  * (8.387) corrected, (8.397):
  *   J w' + w x J w = 3 w0^2 c3 x J c3 + tau,      q' = 1/2 q (x) (0, w_cb),
  *   w_cb = w - R(q)^T w_ic,  w_ic = -w0 c2  (orbit frame c: c1 along the velocity, c3 nadir,
@@ -56,7 +56,7 @@ typedef struct hk_satellite_gg {
 #define HK_SATELLITE_GG_W0_NOM 1.0
 #else
 #define HK_SATELLITE_GG_W0_MIN 1e-6
-#define HK_SATELLITE_GG_W0_NOM 0.0011 /* LEO at R_c = 7578 km (L12962) */
+#define HK_SATELLITE_GG_W0_NOM 0.0011 /* LEO at R_c = 7578 km */
 #endif
 
 /* The variables, once (hk_model.h). The rate states are per-unit of w0: W2 = -1 at the equilibrium. */

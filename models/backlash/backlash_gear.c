@@ -1,4 +1,4 @@
-/* backlash_gear.c - seed §3.6.2 (E10). */
+/* backlash_gear.c - the book's §3.6.2. */
 #include "backlash/backlash_gear.h"
 
 #include "model_util.h"

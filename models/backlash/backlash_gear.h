@@ -1,11 +1,11 @@
 /* backlash_gear.h - motor and load coupled by an elastic gear with a deadzone (backlash).
  *
- * Seed §3.6.2 (catalogue E10), eqs (3.116)-(3.119):
+ * Book §3.6.2, eqs (3.116)-(3.119):
  *   J_m dw_m/dt = T_m - T_g,          J_L dw_L/dt = T_g/n - T_e,
  *   dphi/dt = w_m - w_L/n,            phi = theta_m - theta_L/n (3.118), held as its own state,
- *   T_g = deadzone spring (3.119) of half-width delta (motor side), with the catalogue's
+ *   T_g = deadzone spring (3.119) of half-width delta (motor side), with an
  *         optional non-sticky damper D (D = 0: the book's gear; see backlash/backlash_util.h).
- * The gear convention is E2's: w_L = n w_m when rigid, so n < 1 is a reduction gear, and T_g is
+ * The gear convention is mechanics/gear.h's: w_L = n w_m when rigid, so n < 1 is a reduction gear, and T_g is
  * the gear torque on the motor (T_g/n on the load). T_e is an external torque on the load.
  *
  * States: w_m, w_L [rad/s] (SI, |w| <= 1e4); phi per-unit with base phi_b = delta + T_r/K (the

@@ -1,4 +1,4 @@
-/* backlash_util.c - seed (3.119)/(3.128): the deadzone spring's init. */
+/* backlash_util.c - the book's (3.119)/(3.128): the deadzone spring's init. */
 #include "backlash/backlash_util.h"
 
 #include "model_util.h"

@@ -1,7 +1,7 @@
-/* backlash_util.h - the deadzone gear spring shared by backlash_gear (E10) and
- * two_motor_backlash (E12).
+/* backlash_util.h - the deadzone gear spring shared by backlash_gear and
+ * two_motor_backlash.
  *
- * Seed (3.119)/(3.128), with the catalogue's optional non-sticky damper (E10 hazards):
+ * Book (3.119)/(3.128), with an optional non-sticky damper:
  *   T = max(0, K(phi - delta) + D phidot)   for phi > delta,
  *   T = 0                                   for |phi| <= delta,
  *   T = min(0, K(phi + delta) + D phidot)   for phi < -delta.

@@ -1,4 +1,4 @@
-/* two_motor_backlash.c - seed §3.6.4 (E12). */
+/* two_motor_backlash.c - the book's §3.6.4. */
 #include "backlash/two_motor_backlash.h"
 
 #include "model_util.h"

@@ -1,6 +1,6 @@
 /* two_motor_backlash.h - two motors driving one load through deadzone gears (anti-backlash).
  *
- * Seed §3.6.4 (catalogue E12), eqs (3.125)-(3.128):
+ * Book §3.6.4, eqs (3.125)-(3.128):
  *   J_1 dw_1/dt = T_m1 - T_g1,   J_2 dw_2/dt = T_m2 - T_g2,
  *   J_L dw_L/dt = (T_g1 + T_g2)/n - T_e,
  *   dphi_i/dt = w_i - w_L/n      (phi_i = theta_i - theta_L/n, held as states),
@@ -8,14 +8,14 @@
  *          (backlash/backlash_util.h; D = 0 is the book's gear).
  * Pretension T_m1 = +T_0, T_m2 = -T_0 holds both gears in contact at phi_1 = delta + T_0/K,
  * phi_2 = -delta - T_0/K (load at rest), so control torques below T_0 never cross the deadzone
- * and the drive behaves as the linear E9 model.
+ * and the drive behaves as the linear two_motor_load model.
  *
  * States: w_1, w_2, w_L [rad/s] (SI, |w| <= 1e4); phi_1, phi_2 per-unit with base
  * phi_b = delta + T_r/K (T_r: rated gear torque, a scaling parameter only), range +-1e3.
  * Inputs: T_m1, T_m2, T_e [N m]. Outputs: w_1, w_2, w_L [rad/s], T_g1, T_g2 [N m], phi_1, phi_2 [rad].
  * Energy E = (J_1 w_1^2 + J_2 w_2^2 + J_L w_L^2)/2 + V_g(phi_1) + V_g(phi_2), V_g = K(|phi|-delta)^2/2
  * outside the zone; dE/dt = T_m1 w_1 + T_m2 w_2 - T_e w_L - dissipation.
- * Hazards as backlash_gear (E10): imaginary-axis contact modes, O(h) error at the kinks; RK4.
+ * Hazards as backlash_gear: imaginary-axis contact modes, O(h) error at the kinks; RK4.
  */
 #ifndef HK_TWO_MOTOR_BACKLASH_H
 #define HK_TWO_MOTOR_BACKLASH_H

@@ -19,7 +19,7 @@ static hk_status init(void *inst, const double *p, hk_msg *msg) {
 
 HK_MODEL_Y_SHIM(hbridge)
 
-/* once per step: count a saturated command, freeze the dead-time sign (catalogue §0.2 item 3) */
+/* once per step: count a saturated command, freeze the dead-time sign */
 static void update(const void *inst, hk_real *x, int32_t *d, const hk_real *u) {
   (void)inst, (void)x;
   if ((hk_gt(u[0], HK_R(1)) || hk_lt(u[0], HK_R(-1))) && d[0] < INT32_MAX) d[0]++;

@@ -1,10 +1,10 @@
 /* hbridge.h - PWM H-bridge (full bridge) in averaged form: duty command in, armature voltage out.
  *
- * Not a model of the seed: the drive of the motor test bench, feeding u_a of the DC motor
- * (catalogue E5, seed §3.3, (3.27)-(3.31)). It is the *averaged* model: every quantity is the
+ * Not a model of the book: the drive of the motor test bench, feeding u_a of the DC motor
+ * (dc_motor, the book's §3.3, (3.27)-(3.31)). It is the *averaged* model: every quantity is the
  * mean over one PWM period, there is no ripple and no switching. That is what averaged-voltage
  * HIL needs (a step resolving the electrical time constant T_a = L_a/R_a (3.49)); PWM-level HIL
- * needs h far below the PWM period and a switched model instead (catalogue E5 hazards).
+ * needs h far below the PWM period and a switched model instead.
  *
  *   d_sat = clamp(d, -1, 1)                           the command saturates at +-1,
  *   d_eff = d_sat - 2 D_t s,  D_t = t_dead/T_pwm      dead time (both legs switch each period),
@@ -17,7 +17,7 @@
  * Near |d| = 1 a real bridge stops switching and its dead-time error vanishes; the model keeps
  * it (conservative).
  *
- * The sign is a discontinuity (catalogue §0.2 item 3): with i_0 = 0 it is decided in update
+ * The sign is a discontinuity: with i_0 = 0 it is decided in update
  * from i_a at the end of each step, kept in d[1] (-1, 0, +1; 0 until the first update) and
  * frozen across the integrator's stages; a current crossing zero then chatters by one step at
  * most, with an amplitude of 2 D_t U_dc (real dead-time distortion, made deterministic). With

@@ -1,4 +1,4 @@
-/* dahl.c - seed §5.3.2-5.3.3 (F4). */
+/* dahl.c - the book's §5.3.2-5.3.3. */
 #include "friction/dahl.h"
 
 #include <math.h>

@@ -1,9 +1,9 @@
 /* dahl.h - Dahl dynamic friction (Dahl 1968), velocity in, force out.
  *
- * Seed §5.3.2-5.3.3 (catalogue F4), eqs (5.32)-(5.40), alpha = 1 (5.33), in time (5.35):
+ * Book §5.3.2-5.3.3, eqs (5.32)-(5.40), alpha = 1 (5.33), in time (5.35):
  *   dF/dt = sigma (v - |v| F/F_c) = sigma |v|/F_c (F_c sgn v - F),   F_ss = F_c sgn v (5.34).
  * Rate independent: F is a function of the travelled path, F = F_c (1 - e^{-sigma x/F_c}) from
- * rest in forward motion (5.38). The seed renames sigma to sigma_0 in §5.3.3 (erratum 42).
+ * rest in forward motion (5.38). The book renames sigma to sigma_0 in §5.3.3 (erratum 42).
  * State Fd = F* = F/F_c [-], base F_c [N] (xscale), |F*| <= 1 is invariant (table range [-2, 2]).
  * Input v [m/s]; output F [N] (no feedthrough). Rotational class hk_dahl_rot_class: rad/s,
  * N m, sigma in N m/rad. Parameters sigma, F_c. Stored energy F^2/(2 sigma) with
@@ -11,7 +11,7 @@
  * Only alpha = 1: the general exponent (5.32) would need a logarithm, which hk_math lacks.
  * Hazards: the pole sigma |v|/F_c grows with speed (stiff at speed: use HK_ROSENBROCK2 or an
  * implicit method, or keep h sigma |v|/F_c < 2.7 with RK4). A mass under an oscillatory force
- * below F_c drifts (line 7255): use Karnopp (F3) or elasto-plastic (F7) where sticking matters.
+ * below F_c drifts: use Karnopp (karnopp) or elasto-plastic (elastoplastic) where sticking matters.
  * Fixed point: k = sigma/F_c [1/m] is split into two factors k_hi k_lo, k_hi a power of two
  * near sqrt(k) (exact scaling of v), so sigma/F_c up to ~1e9 fits; d(F*)/dt ~ 2 k |v| must stay
  * below 32767.

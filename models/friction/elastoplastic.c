@@ -1,4 +1,4 @@
-/* elastoplastic.c - seed §5.3.6-5.3.7 (F7). */
+/* elastoplastic.c - the book's §5.3.6-5.3.7. */
 #include "friction/elastoplastic.h"
 
 #include "model_util.h"

@@ -1,20 +1,20 @@
 /* elastoplastic.h - elasto-plastic dynamic friction (Dupont et al. 2002), velocity in, force out.
  *
- * Seed §5.3.6-5.3.7 (catalogue F7), eqs (5.55)-(5.59), exponent "i" of (5.55) removed
- * (erratum 40), |z| in the blend (erratum 41), g in newtons as in F6 (erratum 37):
+ * Book §5.3.6-5.3.7, eqs (5.55)-(5.59), exponent "i" of (5.55) removed
+ * (erratum 40), |z| in the blend (erratum 41), g in newtons as in lugre (erratum 37):
  *   dz/dt = v (1 - alpha(z, v) sigma_0 sgn(v) z / g(v)),   F = sigma_0 z + sigma_1 dz/dt + sigma_2 v,
  *   alpha = 0 for |z| <= z_b or sgn v != sgn z;  1 for |z| >= z_max(v) = g(v)/sigma_0;
  *   between: alpha = sin(pi (|z| - (z_max + z_b)/2)/(z_max - z_b))/2 + 1/2 (continuous, 0 and 1
  *   at the ends).
  * True stiction: for |z| <= z_b, dz/dt = v exactly, so the contact is purely elastic and an
- * oscillating force below sigma_0 z_b leaves no plastic drift (unlike LuGre F6 and Dahl F4).
+ * oscillating force below sigma_0 z_b leaves no plastic drift (unlike LuGre and Dahl).
  * alpha = 1 everywhere is LuGre; steady sliding gives the same F_ss = g(v) sgn v + sigma_2 v.
  * State z* = sigma_0 z / F_s [-], base F_s/sigma_0 [m] (xscale), |z*| <= 1 (table [-2, 2]).
  * Input v [m/s]; output F [N], fed through directly from v. Rotational class
  * hk_elastoplastic_rot_class: rad/s, N m. Parameters sigma_0, sigma_1, sigma_2, F_c, F_s, v_s,
  * z_b; refused: F_s < F_c, and z_b >= F_c/sigma_0 ((5.58) for all v, since z_max >= F_c/sigma_0).
  * Passive if sigma_1 <= sigma_2 F_c/(F_s - F_c) (5.59): documented, not refused.
- * Stored energy sigma_0 z^2/2. Hazards, method and fixed-point envelope: as F6 (lugre.h), plus
+ * Stored energy sigma_0 z^2/2. Hazards, method and fixed-point envelope: as lugre (lugre.h), plus
  * the piecewise alpha (C0 in z at z_b and z_max, its partials jump there). In the elastic zone
  * the z-equation has no stiffness at all (dz/dt = v), so a linearly implicit method sees none:
  * Rosenbrock steps from there straight past z_max unless a step moves z* by less than the blend
@@ -33,7 +33,7 @@ typedef struct hk_elastoplastic {
 } hk_elastoplastic;
 
 /* The variables, once (hk_model.h), the bristle lists of friction_util.h plus z_b.
- * Nominal: the LuGre literature contact (F6) with z_b at 0.5 F_c/sigma_0. */
+ * Nominal: the LuGre literature contact (lugre) with z_b at 0.5 F_c/sigma_0. */
 /** Translational class: v [m/s] in, F [N] out. */
 #define HK_ELASTOPLASTIC_X(X) HK_BRISTLE_X(X)
 #define HK_ELASTOPLASTIC_U(X) HK_BRISTLE_U(X)

@@ -1,4 +1,4 @@
-/* friction_map.c - seed §5.2.1-5.2.2 (F1). */
+/* friction_map.c - the book's §5.2.1-5.2.2. */
 #include "friction/friction_map.h"
 
 #include "model_util.h"

@@ -1,22 +1,22 @@
 /* friction_map.h - static friction maps: Coulomb, viscous, Stribeck (velocity in, force out).
  *
- * Seed §5.2.1-5.2.2 (catalogue F1), eqs (5.3), (5.8), (5.10)-(5.13):
+ * Book §5.2.1-5.2.2, eqs (5.3), (5.8), (5.10)-(5.13):
  *   F = g_+(v) + F_v v for v > 0,   F = -g_-(|v|) + F_v v for v < 0,   F = 0 at v = 0,
  *   g_+(v) = F_c + (F_s - F_c) s(v/v_s),   g_-: the same with F_c_neg, F_s_neg,
  * s by the parameter form: 0 none (Coulomb + viscous (5.12)), 1 Armstrong e^{-r^2} (5.10),
- * 2 Hess & Soom 1/(1 + r^2) (5.11), (5.13). The levels may differ by direction (line 7056):
+ * 2 Hess & Soom 1/(1 + r^2) (5.11), (5.13). The levels may differ by direction:
  * F_c, F_s apply for v > 0 and F_c_neg, F_s_neg (magnitudes) for v < 0. |F| -> F_s as v -> 0+
- * (erratum 34: the seed's "F_c" after (5.10) is wrong). F v >= F_v v^2 >= 0: passive (5.25)-(5.27).
+ * (erratum 34: the book's "F_c" after (5.10) is wrong). F v >= F_v v^2 >= 0: passive (5.25)-(5.27).
  * Stateless. Input v [m/s]; output F [N] (direct feedthrough). Rotational class
  * hk_friction_map_rot_class: rad/s, N m. Refused: F_s < F_c, F_s_neg < F_c_neg, form not 0/1/2.
  *
  *   !!! NOT FOR INTEGRATING THROUGH v = 0. !!!
  *   This is the raw map with sgn(0) = 0 (5.18). Put it in a loop with a mass and a fixed-step
  *   integrator and v chatters around zero with force jumps of 2 F_s every step (the book's own
- *   warning, §5.2.4, lines 7137-7149): no sticking, spurious oscillation. It is meant for
+ *   warning, §5.2.4): no sticking, spurious oscillation. It is meant for
  *   look-up, feed-forward compensation and plots. For dynamics through v = 0 use Karnopp
- *   (karnopp.h, F3: exact sticking) or a dynamic model (dahl.h F4, lugre.h F6,
- *   elastoplastic.h F7).
+ *   (karnopp.h: exact sticking) or a dynamic model (dahl.h, lugre.h,
+ *   elastoplastic.h).
  *
  * Fixed point: forces in N, v in m/s (scale 1); keep F_c, F_s, F_v |v| below 3e4 and
  * 1/v_s below 3e4 (init refuses coefficients that do not fit).

@@ -1,13 +1,13 @@
-/* friction_util.h - pieces the friction models of seed ch. 5 (catalogue §6) share.
+/* friction_util.h - pieces the friction models of the book's ch. 5 share.
  *
  * - The Stribeck curve g(v) = F_c + (F_s - F_c) s(|v|/v_s), with s(r) = e^{-r^2} (Armstrong,
  *   (5.10), (5.43)) or s(r) = 1/(1 + r^2) (Hess & Soom, (5.11), (5.13)), or s = 0 (Coulomb,
- *   (5.3), (5.12)). Erratum 34 (catalogue §9): g -> F_s as v -> 0, not F_c. g is in newtons
+ *   (5.3), (5.12)). Erratum 34: g -> F_s as v -> 0, not F_c. g is in newtons
  *   (erratum 37), stored in a force base F_b the caller chooses (1 N, or F_s for the bristle
  *   models, where g* = g/F_s lies in [F_c/F_s, 1]).
  * - sat(x, S) of §5.2.5.
- * - The bristle core of the LuGre (F6, (5.42)-(5.44)) and elasto-plastic (F7, (5.55)-(5.56))
- *   models in the per-unit bristle state z* = sigma_0 z / F_s (catalogue §0.3), which (5.46)
+ * - The bristle core of the LuGre ((5.42)-(5.44)) and elasto-plastic ((5.55)-(5.56))
+ *   models in the per-unit bristle state z* = sigma_0 z / F_s (the per-unit convention of hk_model.h), which (5.46)
  *   keeps in [-1, 1]. With v* = v/v_s (velocity base v_s) and w = |v*| z* / g*:
  *     d(z*)/dt = a (v* - alpha w),   F = F_s z* + c_1 (v* - alpha w) + sigma_2 v,
  *   a = sigma_0 v_s / F_s [1/s], c_1 = sigma_1 v_s [N]; alpha = 1 is LuGre. sigma_0/F_s itself
@@ -111,7 +111,7 @@ static inline double hk_stribeck_g_si(int form, double fc, double fs, double vs,
   return fc;
 }
 
-/* ---- the bristle core of LuGre (F6) and elasto-plastic (F7) ---------------------------- */
+/* ---- the bristle core of LuGre and elasto-plastic -------------------------------------- */
 
 /** Coefficients of the bristle models (per-unit z* = sigma_0 z / F_s). */
 typedef struct hk_bristle {
@@ -123,7 +123,7 @@ typedef struct hk_bristle {
   double fs_si, s0_si; /**< F_s, sigma_0 (SI: the z base and the energy) */
 } hk_bristle;
 
-/** Derive the bristle coefficients from the parameters F6 and F7 share (SI). */
+/** Derive the bristle coefficients from the parameters lugre and elastoplastic share (SI). */
 static inline hk_status hk_bristle_init(hk_bristle *b, double sigma_0, double sigma_1, double sigma_2, double F_c,
                                         double F_s, double v_s, hk_msg *msg) {
   if (F_s < F_c) {
@@ -139,7 +139,7 @@ static inline hk_status hk_bristle_init(hk_bristle *b, double sigma_0, double si
   b->s0_si = sigma_0;
   return st;
 }
-/** hk_bristle_init's parameters read by name from the parameter struct pp of any F6/F7 class. */
+/** hk_bristle_init's parameters read by name from the parameter struct pp of any lugre/elastoplastic class. */
 #define HK_BRISTLE_ARGS(pp) (pp)->sigma_0, (pp)->sigma_1, (pp)->sigma_2, (pp)->F_c, (pp)->F_s, (pp)->v_s
 
 /** Intermediate values at (z*, v), for the outputs, derivatives and partials. */
@@ -195,7 +195,7 @@ static inline double hk_bristle_energy(const hk_bristle *b, hk_real z) {
   return 0.5 * b->fs_si * b->fs_si / b->s0_si * zs * zs;
 }
 
-/* ---- metadata shared by the F6 and F7 classes (translational / rotational) ---------- */
+/* ---- metadata shared by the lugre and elastoplastic classes (translational / rotational) --- */
 
 /** State, input and output lists (hk_model.h; the state's base F_s/sigma_0 comes from xscale). */
 #define HK_BRISTLE_X(X) X(z, "m", -2, 2, 0, 1, HK_X_OTHER)
@@ -204,7 +204,7 @@ static inline double hk_bristle_energy(const hk_bristle *b, hk_real z) {
 #define HK_BRISTLE_ROT_X(X) X(z, "rad", -2, 2, 0, 1, HK_X_OTHER)
 #define HK_BRISTLE_ROT_U(X) X(w, "rad/s", -1e4, 1e4, 0, 1)
 #define HK_BRISTLE_ROT_Y(X) X(T, "N m", -1e4, 1e4, 0, 1)
-/** The six parameters sigma_0 .. v_s; nominal: Canudas de Wit et al. (1995), catalogue F6
+/** The six parameters sigma_0 .. v_s; nominal: Canudas de Wit et al. (1995)
  *  (not passive by (5.54)). */
 #define HK_BRISTLE_P(X)                         \
   X(sigma_0, "N/m", 1e-6, 1e9, 1e5)             \

@@ -1,4 +1,4 @@
-/* karnopp.c - seed §5.2.3, §5.2.5-5.2.7 (F3). */
+/* karnopp.c - the book's §5.2.3, §5.2.5-5.2.7. */
 #include "friction/karnopp.h"
 
 #include "model_util.h"
@@ -55,7 +55,7 @@ static void partials(const void *inst, const hk_real *x, const int32_t *d, const
   yu[0] = HK_R(0), yu[1] = da, yu[2] = HK_R(0);
 }
 
-/* the mode decision of the catalogue's fixed-step algorithm (see karnopp.h) */
+/* the mode decision of the fixed-step algorithm (see karnopp.h) */
 static void update(const void *inst, hk_real *x, int32_t *d, const hk_real *u) {
   const hk_karnopp *m = inst;
   if (hk_lt(hk_abs(x[0]), m->delta)) {

@@ -1,12 +1,12 @@
 /* karnopp.h - Karnopp friction with a Stribeck map and exact sticking, integrated with its mass.
  *
- * Seed §5.2.3, §5.2.5-5.2.7 (catalogue F3), eqs (5.14), (5.19), (5.22)-(5.24), with erratum 36
+ * Book §5.2.3, §5.2.5-5.2.7, eqs (5.14), (5.19), (5.22)-(5.24), with erratum 36
  * (sat(F_a, F_s), not sat(F_a, F_c), when stuck); Example 17 (1.137)-(1.138):
  *   m dv/dt = F_a - F_f,   dx/dt = v,
  *   F_f = sat(F_a, F_s)                          for |v| < delta (stuck or breaking away),
  *   F_f = g(|v|) sgn v + F_v v                   otherwise (slip; g of friction_util.h, form
  *                                                 0 Coulomb, 1 Armstrong (5.23), 2 Hess & Soom).
- * The computational input switches from v to F_a when stuck (line 7167), so the mass is part of
+ * The computational input switches from v to F_a when stuck, so the mass is part of
  * the model: input F_a [N] is the applied force (the sum of all other forces on the mass).
  * States v [m/s], x [m]; outputs v, F_f [N] (fed through from F_a while in the band), x.
  * Discrete states: d[0] mode (0 before the first step, 1 stuck, 2 breakaway, 3 slip), d[1] the
@@ -15,7 +15,7 @@
  * theta in turns (scale HK_TURN, unit "rad", wrapped to [-0.5, 0.5) by hk_wrap_turns with the
  * whole turns in d[2] "rev"), outputs w, T_f [N m], theta; J [kg m^2] for m.
  * Parameters m (J), F_c, F_s, v_s, F_v, delta, form; F_s < F_c is refused.
- * Fixed-step algorithm (catalogue F3, §0.2 item 3): the mode is decided in update once per
+ * Fixed-step algorithm: the mode is decided in update once per
  * accepted step, at the new state and the current F_a, and frozen over the next step's stages:
  *   |v| < delta, |F_a| <= F_s: stuck, v := 0 (no slow in-band drift); F_f = F_a, dv/dt = 0
  *                              exactly (v stays bit-exact zero in every build);
@@ -24,7 +24,7 @@
  * Stuck and breakaway share F_f = sat(F_a, F_s): a force that crosses F_s inside a step starts
  * the motion in that step, without a stage-level mode switch.
  * Band rule: delta >= h max|F_a +- F_s|/m (+ F_v delta/m), so one step cannot jump across the
- * band; passivity holds up to O(F_s delta) per stop (line 7203: the band breaks the proof).
+ * band; passivity holds up to O(F_s delta) per stop (the band breaks the proof).
  * Any explicit method works (the dynamics are non-stiff; the mode logic carries the
  * discontinuity); expect O(h) errors at mode events. Stored energy m v^2/2.
  * Fixed point: v, x, F in SI (scale 1); 1/m and 1/v_s below 3e4 (init refuses otherwise).

@@ -1,4 +1,4 @@
-/* lugre.c - seed §5.3.4-5.3.5 (F6). */
+/* lugre.c - the book's §5.3.4-5.3.5. */
 #include "friction/lugre.h"
 
 #include "model_util.h"

@@ -1,6 +1,6 @@
 /* lugre.h - LuGre dynamic friction (Canudas de Wit et al. 1995), velocity in, force out.
  *
- * Seed §5.3.4-5.3.5 (catalogue F6), eqs (5.42)-(5.54), with g in newtons (erratum 37):
+ * Book §5.3.4-5.3.5, eqs (5.42)-(5.54), with g in newtons (erratum 37):
  *   dz/dt = v - sigma_0 |v| z / g(v),   g(v) = F_c + (F_s - F_c) e^{-(v/v_s)^2},
  *   F = sigma_0 z + sigma_1 dz/dt + sigma_2 v.
  * State z* = sigma_0 z / F_s [-], base F_s/sigma_0 [m] (xscale); (5.46) keeps |z*| <= 1 from

@@ -1,4 +1,4 @@
-/* lugre_step.c - seed §5.3.4-5.3.5 (F6), the bristle rate fitted to the step. */
+/* lugre_step.c - the book's §5.3.4-5.3.5, the bristle rate fitted to the step. */
 #include "friction/lugre_step.h"
 
 #include "model_util.h"

@@ -1,7 +1,7 @@
 /* lugre_step.h - LuGre friction with its bristle rate fitted to the step (exponential fitting).
  *
- * Seed §5.3.4-5.3.5 (catalogue F6), eqs (5.42)-(5.46), g in newtons (erratum 37). The same
- * model as lugre.h, integrated differently, following the catalogue's F6 hazard note. The
+ * Book §5.3.4-5.3.5, eqs (5.42)-(5.46), g in newtons (erratum 37). The same
+ * model as lugre.h, integrated differently, following lugre.h's hazard note. The
  * bristle equation is a relaxation towards z_ss = g(v) sgn(v)/sigma_0 at the rate
  * lambda = sigma_0 |v|/g(v):  dz/dt = lambda (z_ss - z). With v frozen over a step its exact
  * solution moves z by (z_ss - z)(1 - e^{-lambda h}); here the rate lambda is replaced by the

@@ -1,4 +1,4 @@
-/* balance_valve.c - seed §4.2.9 (H7). */
+/* balance_valve.c - the book's §4.2.9. */
 #include "hydraulics/balance_valve.h"
 
 HK_MODEL_TABLES(balance_valve, HK_BALANCE_VALVE);

@@ -1,6 +1,6 @@
 /* balance_valve.h - balance (counterbalance, load-holding) valve, quasi-static spool.
  *
- * Seed §4.2.9 (catalogue H7), eqs (4.58)-(4.60): A_r = A - A_p, R = A_p/A_r, p_0 = F_0/A_r;
+ * Book §4.2.9, eqs (4.58)-(4.60): A_r = A - A_p, R = A_p/A_r, p_0 = F_0/A_r;
  * the static spool law below (4.59) (the spool's own mode, sqrt(K/m_v), far above the circuit's)
  *   x_v = (A_r/K) [p_1 - p_0 + R p_p - (R + 1) p_2],  clamped to 0 <= x_v <= x_vmax,
  * and the flow (4.60) with the regularised orifice (4.13) as the book asks ("again the
@@ -11,12 +11,12 @@
  * Inputs p_1 (inlet), p_2 (outlet), p_p (pilot) [Pa] (bar ports). Outputs q_1 [m^3/s] from 1 to 2
  * (L/min port), x_v [1] (the spool opening x_v/x_vmax) and q_21 = -q_1 [m^3/s], the same flow
  * from 2 to 1 (the flow into the volume behind port 1, e.g. a cylinder's q1 in the circuit of
- * seed §4.7.3, since connections carry no gain); all feed through from every input.
+ * the book's §4.7.3, since connections carry no gain); all feed through from every input.
  * No state. Per-unit inside (hyd_util.h): pressures of p_b, flows of q_b = C_d b x_vmax
  * sqrt(p_b/rho), openings of A_m = b x_vmax (the check path is the fixed opening A_c/A_m).
  * The load holds (x_v = 0, q_1 = 0 apart from leakage elsewhere) while
  * p_1 <= p_0 + (R + 1) p_2 - R p_p.
- * Hazards: the static law closes a fast loop through the pressures it meters (catalogue H7): the
+ * Hazards: the static law closes a fast loop through the pressures it meters: the
  * volume between the valves (V_A of (4.335)) is a stiff node; the slope of q_1 in the drop
  * changes at p_1 = p_2 (spool vs check path) and of x_v at the clamps. Use rosenbrock2.
  */
@@ -39,7 +39,7 @@ typedef struct hk_balance_valve {
 /* The variables, once (hk_model.h): inputs, outputs, parameters (SI).
  * Nominal parameters [illustrative]: spring end A = 2 cm^2, pilot A_p = 0.5 cm^2 (R = 1/3), opening at
  * p_0 = 200 bar (F_0 = 3000 N), fully open 10 bar above (K = 3e5 N/m, x_vmax = 0.5 mm), b = 20 mm,
- * check path 1e-5 m^2, the seed's oil, 200 bar base. */
+ * check path 1e-5 m^2, the book's oil, 200 bar base. */
 #define HK_BALANCE_VALVE_X(X)
 #define HK_BALANCE_VALVE_U(X)                  \
   X(p_1, "Pa", -1e4, 1e4, 150, HK_HYD_P_SCALE) \

@@ -1,4 +1,4 @@
-/* chamber.c - seed §4.3.1, catalogue H8 (4.61), (4.64), (4.66). */
+/* chamber.c - the book's §4.3.1, (4.61), (4.64), (4.66). */
 #include "hydraulics/chamber.h"
 
 #include "model_util.h"

@@ -1,10 +1,10 @@
 /* chamber.h - hydraulic volume: mass balance with a bulk modulus (constant volume).
  *
- * Seed §4.3.1 (lines 5650-5682), catalogue H8: (V/beta) dp/dt = q_in - q_out (4.64), from
+ * Book §4.3.1: (V/beta) dp/dt = q_in - q_out (4.64), from
  * d rho/rho = dp/beta (4.61); stored energy W_p = V p^2 / (2 beta) (4.66). The volume is
- * constant here (a moving boundary belongs to the actuator: hyd_motor H9, cylinder H10).
+ * constant here (a moving boundary belongs to the actuator: hyd_motor, cylinder).
  *
- * Per-unit (catalogue §0.3): the pressure state is p* = p/p_s (xscale p_s, range [-2, 20]);
+ * Per-unit (the per-unit convention of hk_model.h): the pressure state is p* = p/p_s (xscale p_s, range [-2, 20]);
  * then d(p*)/dt = k_q (q_in* - q_out*) with k_q = beta q_B/(V p_s), q_B = HK_HACT_Q_BASE, the
  * chamber's hydraulic rate per unit flow (q_B = 1 L/min). beta = 7e8 Pa against V = 1e-5 m^3
  * gives k_q = 117 s^-1 at p_s = 100 bar; init refuses (naming "beta q_B/(V p_s)") a k_q the
@@ -43,7 +43,7 @@ typedef struct hk_chamber {
 #define HK_CHAMBER_Y(X) HK_HACT_Y_P(X, p, 50)
 #define HK_CHAMBER_P(X)                                          \
   X(V, "m3", 1e-9, 10, 1e-5)                                     \
-  X(beta, "Pa", 1e6, 1e11, 7e8) /* the book's 7e8 (line 5660) */ \
+  X(beta, "Pa", 1e6, 1e11, 7e8) /* the book's 7e8 */ \
   HK_HACT_P_PS(X)                                                \
   HK_HACT_P_FLOOR(X)                                             \
   X(rho, "kg/m3", 100, 3e4, 870)

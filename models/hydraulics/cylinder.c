@@ -1,4 +1,4 @@
-/* cylinder.c - seed §4.3.4, catalogue H10 (4.81)-(4.85), with end stops (cylinder.h). */
+/* cylinder.c - the book's §4.3.4, (4.81)-(4.85), with end stops (cylinder.h). */
 #include "hydraulics/cylinder.h"
 
 #include "model_util.h"

@@ -1,6 +1,6 @@
 /* cylinder.h - hydraulic cylinder, single-rod or symmetric (double-rod), with end stops.
  *
- * Seed §4.3.4 (lines 5753-5781), catalogue H10, (4.81)-(4.85):
+ * Book §4.3.4, (4.81)-(4.85):
  *   (V1(x)/beta) p1' = -C_im (p1 - p2) - C_em p1 - A1 v + q1,   V1 = V10 + A1 x
  *   (V2(x)/beta) p2' = -C_im (p2 - p1) - C_em p2 + A2 v - q2,   V2 = V20 - A2 x
  *   m x'' = -B v + A1 p1 - A2 p2 - F_L + F_stop
@@ -8,7 +8,7 @@
  * (hk_cylinder_sym_class, same implementation, its own parameter table). x = 0 is mid-stroke;
  * V10, V20 (including dead and line volume) are the volumes there.
  *
- * End stops (not in the seed; catalogue H10 hazards): beyond the stroke |x| > L/2 a
+ * End stops (not in the book): beyond the stroke |x| > L/2 a
  * penetration-proportional (Hunt-Crossley type) spring-damper acts,
  *   F_stop = -max(0, delta (k_s + c_s v))   at the upper stop, delta = x - L/2 > 0,
  *   F_stop = +max(0, delta (k_s - c_s v))   at the lower stop, delta = -L/2 - x > 0,
@@ -16,7 +16,7 @@
  * pushes out of the stop (the max: no sticking pull while the piston leaves it fast), and it
  * dissipates c_s delta v^2 >= 0. Its stored energy k_s delta^2/2 is part of energy(). The chamber
  * volumes are kept at or above half their end-of-stroke volume (V_i >= V_dead/2) while the
- * piston penetrates a stop, so beta/V stays bounded (catalogue §0.2 item 5).
+ * piston penetrates a stop, so beta/V stays bounded.
  *
  * States: p1, p2 [Pa] (per-unit p_s, [-2, 20]; single-rod intensification p2 ~ (A1/A2) p1 may
  *   exceed p_s), x [m] (per-unit of the stroke L, [-0.6, 0.6]), v [m/s] (scale 1),
@@ -24,7 +24,7 @@
  * Inputs: q1 (into chamber 1), q2 (out of chamber 2) [m^3/s] (base HK_HACT_Q_BASE), F_L [N].
  * Outputs: p1, p2 [Pa] (base HK_HACT_P_BASE), x [m], v [m/s], F [N] = A1 p1 - A2 p2.
  * Discrete: d[0] floor clamps (cavitation is not modelled: clamp, count, account).
- * Storage E = sum V_i(x) p_i^2/(2 beta) + m v^2/2 + k_s delta^2/2 with (catalogue H8, H10)
+ * Storage E = sum V_i(x) p_i^2/(2 beta) + m v^2/2 + k_s delta^2/2 with
  *   E' = p1 q1 - p2 q2 - F_L v - B v^2 - C_im dp^2 - C_em (p1^2 + p2^2) - c_s delta v^2
  *        + (p1^2 A1 - p2^2 A2) v/(2 beta)   (the moving-boundary term; no-pull clamp inactive)
  * w_h(x)^2 = (beta/m)(A1^2/V1(x) + A2^2/V2(x)); stiff toward the stroke ends and in the stops

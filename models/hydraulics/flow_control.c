@@ -1,4 +1,4 @@
-/* flow_control.c - seed §4.2.8 (H6), reduced compensator dynamics (4.54). */
+/* flow_control.c - the book's §4.2.8, reduced compensator dynamics (4.54). */
 #include "hydraulics/flow_control.h"
 
 HK_MODEL_TABLES(flow_control, HK_FLOW_CONTROL);

@@ -1,7 +1,7 @@
 /* flow_control.h - pressure-compensated flow-control valve, compensator spool dynamics in the
- * reduced form of the seed.
+ * reduced form of the book.
  *
- * Seed §4.2.8 (catalogue H6), eqs (4.44)-(4.57), with the errata of the catalogue ((4.45) reads
+ * Book §4.2.8, eqs (4.44)-(4.57), with the errata applied ((4.45) reads
  * b_c x_c; (4.57) is C_d b x_v sqrt(2 F_c0/(rho A_c))). The compensation chambers (4.48)-(4.49)
  * are stiff by the book's own assumption and enter as their reduced form (4.52)-(4.54): the
  * compensator spool x_c obeys
@@ -10,7 +10,7 @@
  * zeta_c = A_c^2 (C_3 + C_4)/(2 C_3 C_4 sqrt(K_c m_c)). Flows q_1 = C_d b_c x_c sqrt(2(p_1 - p_c)/rho)
  * (4.45) and q_2 = C_d b x_v sqrt(2(p_c - p_2)/rho) (4.46) are equal (no volume at p_c): p_c is
  * algebraic, from the turbulent split p_c = p_2 + r (p_1 - p_2), r = A_1^2/(A_1^2 + A_2^2) with
- * A_1 = b_c x_c, A_2 = b x_v (catalogue H6 kernel note; r = 0, p_c = p_2, when both are closed);
+ * A_1 = b_c x_c, A_2 = b x_v (r = 0, p_c = p_2, when both are closed);
  * the flow is then the regularised orifice (4.13) of the main port at the drop p_c - p_2, so it
  * stays C^1 with a finite slope through dp = 0 (in the laminar band the split is the turbulent
  * one: an approximation there, exact wherever both ports are turbulent).
@@ -47,7 +47,7 @@ typedef struct hk_flow_control {
 /* The variables, once (hk_model.h): states, inputs, outputs, parameters (SI), discrete states.
  * Nominal parameters [illustrative]: compensator A_c = 1 cm^2 set to 10 bar (F_c0 = 100 N),
  * K_c = 2e4 N/m, m_c = 10 g (w_c = 1414 rad/s), C_3 = C_4 = 5e-10 m^3/(s Pa) (zeta_c = 1.41); main
- * and compensator ports b = 20 mm over 0.5 mm; the seed's oil; 200 bar base. */
+ * and compensator ports b = 20 mm over 0.5 mm; the book's oil; 200 bar base. */
 #define HK_FLOW_CONTROL_X(X)                                                \
   X(x_c, "1", -0.5, 1.5, 1, 1, HK_X_OTHER)                                  \
   X(v_c, "1/s", -100, 100, 0, 1, HK_X_OTHER) /* per-unit of w_b (xscale) */

@@ -1,12 +1,12 @@
-/* hyd_act_util.h - what the volume and actuator models (chamber H8, hyd_motor H9, cylinder H10)
+/* hyd_act_util.h - what the volume and actuator models (chamber, hyd_motor, cylinder)
  * share: the port bases of pressure and flow signals and the pressure-floor clamp.
  *
  * Ports: the library's hydraulic port scales of hyd_util.h (pressure "Pa" in bar, flow "m^3/s"
  * in L/min), so these models connect to the orifices, valves and lines.
  *
- * Internal pressure states are per-unit of the supply pressure p_s (catalogue §0.3), declared
- * through xscale. Cavitation and air release are not modelled (the book has neither, catalogue
- * H8 hazards): after each accepted step a pressure below the declared floor p_floor is clamped to
+ * Internal pressure states are per-unit of the supply pressure p_s (the per-unit convention of hk_model.h), declared
+ * through xscale. Cavitation and air release are not modelled (the book has
+ * neither): after each accepted step a pressure below the declared floor p_floor is clamped to
  * it, the clamp is counted in a discrete state, and the fluid volume the clamp adds,
  * V_i (p_floor - p_i) / beta, is accumulated in a state V_add (SI m^3 at the reference density;
  * times rho it is the mass the clamp added) so mass-conservation checks can include it.

@@ -1,4 +1,4 @@
-/* hyd_line.c - seed §4.6 (H14): the lumped line in impedance, admittance and hybrid form. */
+/* hyd_line.c - the book's §4.6: the lumped line in impedance, admittance and hybrid form. */
 #include "hydraulics/hyd_line.h"
 
 #include <string.h>

@@ -1,12 +1,12 @@
 /* hyd_line.h - lumped hydraulic transmission line: a chain of N Helmholtz resonators.
  *
- * Seed §4.6 (catalogue H14), eqs (4.279)-(4.295); Examples 67-69 (4.296)-(4.309); the single
+ * Book §4.6, eqs (4.279)-(4.295); Examples 67-69 (4.296)-(4.309); the single
  * resonator §4.6.2 (4.275)-(4.278) and §12.3.5. A line of length L, inner radius r_0 (A = pi
  * r_0^2), density rho, bulk modulus beta (c^2 = beta/rho) is cut into N volumes V_h = A h and
  * pipes of length h (inertance rho h/A, laminar friction F = rho B q, B = 8 nu/r_0^2 (4.160)):
  *   dp_i/dt     = beta/(A h) (q_{i-1} - q_i)                  (4.281)
  *   dq_{i-1}/dt = A/(rho h) (p_{i-1} - p_i) - B q_{i-1}        (4.282)
- * Three classes, one per causality (catalogue §0.1: match the neighbours), sharing one
+ * Three classes, one per causality (match the neighbours), sharing one
  * implementation; N = HK_HYD_LINE_N volumes, fixed at compile time (default 3, 1..7):
  *   hyd_line_imp  impedance (4.288)-(4.290): inputs q_in = q_0, q_out = q_N; states p_1, q_1,
  *                 p_2, ..., q_{N-1}, p_N (2N-1); outputs p_in = p_1, p_out = p_N; L = N h.
@@ -15,20 +15,20 @@
  *   hyd_line_hyb  hybrid (4.291)-(4.293): inputs p_in = p_0, q_out = q_N; states q_0, p_1, ...,
  *                 q_{N-1}, p_N (2N); outputs q_in = q_0, p_out = p_N; L = (N+1/2) h.
  * No feedthrough. Flows are positive from the inlet (x = 0) towards the outlet (x = L).
- * Per-unit (catalogue §0.3): ports and states alike in the hydraulic port scales of hyd_util.h:
+ * Per-unit (the per-unit convention of hk_model.h): ports and states alike in the hydraulic port scales of hyd_util.h:
  * pressures in units of 1 bar (unit "Pa", scale 1e5), range [-1000, 5000] p.u.; flows in units
  * of 1 L/min (unit "m^3/s", scale 1e-3/60), range +-1e4 p.u. These fixed bases keep the two
  * coefficients a_p = beta q_b/(A h p_b) and a_q = A p_b/(rho h q_b) balanced: a_p a_q = (c/h)^2
  * and a_p/a_q = (Z_0 q_b/p_b)^2 with Z_0 = rho c/A, about 3 for the book's line (Z_0 = 1.08e10).
  * Params: L [m], r_0 [m], rho [kg/m^3], beta [Pa], nu [m^2/s] (0: lossless). Nominal: the
- *   book's line (line 6663): L = 20 m, r_0 = 6 mm, rho = 870, c = 1400 m/s (beta = rho c^2 =
+ *   book's line: L = 20 m, r_0 = 6 mm, rho = 870, c = 1400 m/s (beta = rho c^2 =
  *   1.7052e9 Pa), nu = 8e-5 (B = 17.78 1/s).
  * Eigenvalues with the inputs held, omega_H = c/h (4.295), B = 0 [derived; tests/m_hydraulics_line]:
  *   impedance (closed ends):  0 and +-j 2 omega_H sin(k pi/(2N)),       k = 1..N-1;
  *   admittance (open ends):   0 and +-j 2 omega_H sin(k pi/(2(N+1))),   k = 1..N;
  *   hybrid:                   +-j 2 omega_H sin((2k-1) pi/(2(2N+1))),   k = 1..N;
  *   with B > 0 each pair becomes -B/2 +- j sqrt(w_k^2 - B^2/4) (the admittance zero: -B).
- * Storage [catalogue H14]: E = sum A h p_i^2/(2 beta) + sum rho h q_j^2/(2 A),
+ * Storage: E = sum A h p_i^2/(2 beta) + sum rho h q_j^2/(2 A),
  *   E' = P_in - P_out - sum rho B h q_j^2/A, port powers p q at each end (the end volume's p in
  *   the impedance form, the imposed p in the admittance form). Fluid stored (mass/rho):
  *   sum A h p_i/beta, with d/dt = q_in - q_out in the impedance form (closed line: constant).
@@ -38,7 +38,7 @@
  *   derivatives are a_p (q_{i-1} - q_i) and a_q (p_{i-1} - p_i): keep omega times the wave
  *   amplitude (p.u.) below 3e4 and state differences below 16383 p.u.; a_p, a_q or B above
  *   32767 (a short line with many sections) are refused at init, naming them. No cavitation floor: the line is linear about any
- *   pressure level; a pressure floor belongs to the adjacent volume (H8).
+ *   pressure level; a pressure floor belongs to the adjacent volume (chamber).
  * Recommended: rk4 or rosenbrock2 with h_t <= h/c (e.g. 1e-4 s for the book's line, N = 3).
  */
 #ifndef HK_HYD_LINE_H
@@ -117,7 +117,7 @@ typedef hk_hyd_line hk_hyd_line_hyb;
 /* port signals: a flow or a pressure */
 #define HK_HYD_LINE_UQ_(X, n) X(n, "m^3/s", -1e4, 1e4, 0, HK_HYD_LINE_QB)
 #define HK_HYD_LINE_UP_(X, n) X(n, "Pa", -1000, 5000, 0, HK_HYD_LINE_PB)
-/* parameters (SI), the same for the three forms; nominal: the book's line (line 6663) */
+/* parameters (SI), the same for the three forms; nominal: the book's line */
 #define HK_HYD_LINE_P_(X)                           \
   X(L, "m", 1e-2, 1e5, 20.0)                        \
   X(r_0, "m", 1e-4, 0.5, 6e-3)                      \

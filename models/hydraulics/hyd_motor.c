@@ -1,4 +1,4 @@
-/* hyd_motor.c - seed §4.3.2, catalogue H9 (4.69)-(4.75). */
+/* hyd_motor.c - the book's §4.3.2, (4.69)-(4.75). */
 #include "hydraulics/hyd_motor.h"
 
 #include "model_util.h"

@@ -1,10 +1,10 @@
 /* hyd_motor.h - rotary hydraulic motor / pump with two chambers, leakage and a shaft.
  *
- * Seed §4.3.2 (lines 5684-5733), catalogue H9, (4.69)-(4.75):
+ * Book §4.3.2, (4.69)-(4.75):
  *   (V1/beta) p1' = -C_im (p1 - p2) - C_em p1 - D_m w + q1
  *   (V2/beta) p2' = -C_im (p2 - p1) - C_em p2 + D_m w - q2
  *   J w' = -B w + D_m (p1 - p2) - T_L,     T = D_m (p1 - p2) (4.70-4.71)
- * with constant chamber volumes (continuous rotation: never V0 +- D_m theta, catalogue H9).
+ * with constant chamber volumes (continuous rotation: never V0 +- D_m theta).
  * A pump is the same element driven the other way round (w from the load side).
  * States: p1, p2 [Pa] (per-unit p_s, range [-2, 20]), w [rad/s] (scale 1, |w| < 3e4),
  *   theta [rad] (turns, HK_TURN, wrapped in [-0.5, 0.5) with the revolutions in d[0]),
@@ -13,11 +13,11 @@
  * Outputs: p1, p2 [Pa] (base HK_HACT_P_BASE), w [rad/s], theta [rad] (turns), T [N m].
  * Discrete: d[0] revolutions, d[1] floor clamps (cavitation is not modelled: clamp and count).
  * Storage E = sum V_i p_i^2/(2 beta) + J w^2/2 with
- *   E' = p1 q1 - p2 q2 - w T_L - B w^2 - C_im (p1-p2)^2 - C_em (p1^2 + p2^2)   (catalogue H9).
+ *   E' = p1 q1 - p2 q2 - w T_L - B w^2 - C_im (p1-p2)^2 - C_em (p1^2 + p2^2)
  * Hydraulic resonance w_h^2 = beta D_m^2/J (1/V1 + 1/V2); with V1 = V2 = V_t/2 it is (4.101)
- * 4 beta D_m^2/(V_t J) and the load-pressure damping is C_tm = C_im + C_em/2 (H11, (4.89)).
- * H11 (valve-controlled motor, §4.4) is not a separate model: it is this model with a valve
- * (H3/H4) on its ports; its reduced linear model, w_h, zeta_h and the P-loop limit are checked
+ * 4 beta D_m^2/(V_t J) and the load-pressure damping is C_tm = C_im + C_em/2 (4.89).
+ * The valve-controlled motor (§4.4) is not a separate model: it is this model with a valve
+ * (valve4) on its ports; its reduced linear model, w_h, zeta_h and the P-loop limit are checked
  * on this model in tests/m_hydraulics_act/test_hydact_eig.cpp.
  * The model is linear (the floor clamp aside) and its partials are exact: stiff in plants (the
  * pressure poles are beta G/V), run them with HK_ROSENBROCK2; alone, RK4 with h w_h < 2.

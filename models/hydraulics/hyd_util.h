@@ -1,5 +1,5 @@
-/* hyd_util.h - what the hydraulic models (seed ch. 4, catalogue H1-H14) share: the port scales,
- * the seed's oil data and the regularised orifice (4.13) in per-unit variables.
+/* hyd_util.h - what the hydraulic models (the book's ch. 4) share: the port scales,
+ * the book's oil data and the regularised orifice (4.13) in per-unit variables.
  *
  * Ports (every hydraulic model uses these, so valves, chambers, actuators and lines connect):
  *   pressure   unit "Pa",    scale HK_HYD_P_SCALE = 1e5 (1.0 = 1 bar; Q15.16: +-32767 bar,
@@ -8,16 +8,16 @@
  *              L/min, resolution 2.5e-10 m^3/s);
  *   spool      unit "1",     scale 1: the opening x_v* = x_v/x_vmax of (4.33), in [-1, 1].
  * Inside a model pressures are per-unit of a parameter p_b (the nominal supply pressure p_s of
- * (4.33)) and flows per-unit of q_b = C_d A_m sqrt(p_b/rho) (catalogue §0.3), A_m the orifice's
+ * (4.33)) and flows per-unit of q_b = C_d A_m sqrt(p_b/rho) (the per-unit convention of hk_model.h), A_m the orifice's
  * full area (b x_vmax for a spool port).
  *
- * Regularised orifice (seed §4.2.3, H2, (4.13)-(4.14)) in these variables, with the opening
+ * Regularised orifice (the book's §4.2.3, (4.13)-(4.14)) in these variables, with the opening
  * a = A/A_m >= 0 and the per-unit drop d = (p_up - p_down)/p_b, applied as an odd function of
- * d (the catalogue's hazard: (4.13) is written for d >= 0 only):
+ * d (a hazard: (4.13) is written for d >= 0 only):
  *   q* = sgn(d) a sqrt(2|d|)                       a|d| >= e   (turbulent, (4.1))
  *   q* = sgn(d) sqrt(e/2) sqrt(a) x (3 - x)         a|d| <  e,  x = a|d|/e   (laminar blend)
  * with the one constant e = F_tr/(A_m p_b), F_tr = 9 Re_tr^2 rho nu^2 pi/(32 C_d^2) (4.14)
- * (1.98804 N with the seed's oil data). Both branches meet with equal value and slope at x = 1
+ * (1.98804 N with the book's oil data). Both branches meet with equal value and slope at x = 1
  * and the slope at d = 0 is the laminar coefficient C_l of (4.5) (in per-unit: 3 sqrt(a) a/
  * sqrt(2e)). Never allocates; no libm.
  */
@@ -34,7 +34,7 @@
 /** SI value of 1.0 on a flow port: 1 L/min [m^3/s]. */
 #define HK_HYD_Q_SCALE (1e-3 / 60.0)
 
-/* ---- the seed's oil (line 5425, Ellman and Piche 1999) ----------------------------------- */
+/* ---- the book's oil (Ellman and Piche 1999) --------------------------------------------- */
 
 /** Transition Reynolds number Re_tr. */
 #define HK_HYD_RE_TR 1000.0
@@ -99,8 +99,8 @@ static inline hk_real hk_hyd_orif_q(const hk_hyd_orif *o, hk_real a, hk_real d, 
   return neg ? hk_neg(q) : q;
 }
 
-/** Signed turbulent flow q* = sgn(d) a sqrt(2|d|) of (4.1) (H1; infinite slope at d = 0: for
- *  analysis and the test of H2, not for simulation of a node). */
+/** Signed turbulent flow q* = sgn(d) a sqrt(2|d|) of (4.1) (orifice_turb; infinite slope at d = 0: for
+ *  analysis and the test of orifice, not for simulation of a node). */
 static inline hk_real hk_hyd_turb_q(hk_real a, hk_real d) {
   hk_real q = hk_mul(hk_max(a, HK_R(0)), hk_sqrt(hk_add(hk_abs(d), hk_abs(d))));
   return hk_lt(d, HK_R(0)) ? hk_neg(q) : q;

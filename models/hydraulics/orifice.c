@@ -1,4 +1,4 @@
-/* orifice.c - seed §4.2.2-4.2.3 (H1, H2). */
+/* orifice.c - the book's §4.2.2-4.2.3. */
 #include "hydraulics/orifice.h"
 
 HK_MODEL_TABLES(orifice, HK_ORIFICE);
@@ -6,7 +6,7 @@ HK_MODEL_TABLES(orifice_turb, HK_ORIFICE_TURB);
 
 static const uint32_t ft[] = {3};
 
-/* one init for both classes: H1's list is H2's */
+/* one init for both classes: orifice_turb's list is orifice's */
 HK_STATIC_ASSERT_(sizeof(hk_orifice_turb_params) == sizeof(hk_orifice_params) &&
                       HK_IX(orifice_turb, p, p_b) == HK_IX(orifice, p, p_b),
                   "orifice_turb shares orifice's parameter layout");

@@ -1,4 +1,4 @@
-/* pump_drive.c - seed §4.4.5, §4.7.2, catalogue H12 (4.316)-(4.318). */
+/* pump_drive.c - the book's §4.4.5, §4.7.2, (4.316)-(4.318). */
 #include "hydraulics/pump_drive.h"
 
 #include "model_util.h"

@@ -1,13 +1,13 @@
 /* pump_drive.h - pump-controlled hydraulic drive (hydrostatic transmission), merged volume.
  *
- * Seed §4.4.5 (lines 5963-5993) and §4.7.2 (lines 6834-6921), catalogue H12, (4.316)-(4.318):
+ * Book §4.4.5 and §4.7.2, (4.316)-(4.318):
  *   (V1/beta) p1' = -D_m w_m + D_p w_p - C_1 p1
  *   J_p w_p' = T_em - B_p w_p - D_p p1          ((4.311) corrected: J_p w_p', pump friction B_p)
  *   J_m w_m' = -B_m w_m + D_m p1 - T_L
  * The pump and motor chambers are merged into one volume V1 = V_1p + V_1m because two
- * capacitive elements cannot be connected directly (causality, line 6865): that is why this is
+ * capacitive elements cannot be connected directly (causality): that is why this is
  * one model and not a composition of two hyd_motor instances. Only the high-pressure side is
- * modelled, the return line is at p2 = 0 (line 6845); C_1 = C_ip + C_im + C_ep + C_em.
+ * modelled, the return line is at p2 = 0; C_1 = C_ip + C_im + C_ep + C_em.
  * The pump displacement is D_p = D_pmax e_p with the stroke e_p in [-1, 1] an input
  * (D_pmax = k_p phi_p,max of (4.314)); D_m = k_m phi_m is a parameter (fixed motor stroke).
  * States: p1 [Pa] (per-unit p_s, [-2, 20]), w_p, w_m [rad/s] (scale 1), theta_m [rad] (turns,

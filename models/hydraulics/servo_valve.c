@@ -1,4 +1,4 @@
-/* servo_valve.c - second-order spool stage with rate and position limits (feeds H3-H5). */
+/* servo_valve.c - second-order spool stage with rate and position limits (feeds valve4). */
 #include "hydraulics/servo_valve.h"
 
 HK_MODEL_TABLES(servo_valve, HK_SERVO_VALVE);

@@ -1,7 +1,7 @@
 /* servo_valve.h - spool-position stage of a servo or proportional valve: second order with
  * rate and position limits.
  *
- * Not a seed model: the seed drives x_v directly (§4.2, H3) and treats the valve dynamics as fast
+ * Not a model of the book: it drives x_v directly (§4.2) and treats the valve dynamics as fast
  * (§4.4.1). This is the stage users of proportional and servo valves expect from the data sheet:
  * the spool follows the command u with the -90 deg natural frequency w_n and damping zeta,
  *   x'' = w_n^2 (u - x) - 2 zeta w_n x',
@@ -12,7 +12,7 @@
  * w_n]; first order in per-unit:
  *   dx/dt = w_n sat(w, r),  dw/dt = w_n (u - x - 2 zeta w),  r = v_max/w_n.
  * Input u [1] (spool command, +-1 full opening). Output x_v [1]; no feedthrough.
- * Limits (catalogue §0.2 item 3: decided once per step in update, frozen across stages): update
+ * Limits (decided once per step in update, frozen across stages): update
  * clamps w to [-r, r] (no wind-up of the rate limit); a spool reaching a stop is put on it and
  * loses its outward velocity (a hard, fully inelastic stop), and while it is pushed outward
  * (u - x - 2 zeta w >= 0 at the upper stop) d[0] = +-1 holds it there (x' = w' = 0); it is

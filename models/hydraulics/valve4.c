@@ -1,4 +1,4 @@
-/* valve4.c - seed §4.2.4-4.2.7 (H3, H4, H5). */
+/* valve4.c - the book's §4.2.4-4.2.7. */
 #include "hydraulics/valve4.h"
 
 HK_MODEL_TABLES(valve4, HK_VALVE4);

@@ -1,19 +1,19 @@
 /* valve4.h - four-way spool valve: the general orifice bridge with regularised orifices,
- * critical (H4) or open (underlapped, H5) centre.
+ * critical or open (underlapped) centre.
  *
- * Seed §4.2.4-4.2.7 (catalogue H3, H4, H5), eqs (4.15)-(4.22), (4.13):
+ * Book §4.2.4-4.2.7, eqs (4.15)-(4.22), (4.13):
  *   q_a = Q(A_a, p_s - p_1), q_b = Q(A_b, p_s - p_2), q_c = Q(A_c, p_1 - p_r), q_d = Q(A_d, p_2 - p_r)
  *   (4.15) with Q the regularised orifice (4.13) applied as an odd function (the book: "the more
- *   elaborate flow model (4.13) should be used in simulations", line 5436), plus an optional
- *   laminar leakage C_lk dp across each land (the measured null leakage of line 5540);
+ *   elaborate flow model (4.13) should be used in simulations"), plus an optional
+ *   laminar leakage C_lk dp across each land (the measured null leakage the book asks for);
  *   q_s = q_a + q_b, q_r = q_c + q_d (4.16); q_1 = q_a - q_c, q_2 = q_d - q_b (4.17).
  * Areas, matched and symmetric (4.18), rectangular ports: A_a = A_d = b max(U + x_v, 0),
  * A_b = A_c = b max(U - x_v, 0): U = 0 is the critical centre (4.19)-(4.20), U > 0 the open centre
- * (4.21)-(4.22), the closing pair clamped at 0 beyond |x_v| = U (catalogue H3).
- * One class for H3-H5: H4 and H5 are the bridge's area maps with U = 0 and U > 0; their symmetric-
- * load characteristics (4.31)-(4.32), (4.43) are consequences of this model (tested as oracles),
- * not separate models (the book calls the symmetric load inconsistent with compressibility, line
- * 5471, and says to use (4.15) for any other load, line 5542).
+ * (4.21)-(4.22), the closing pair clamped at 0 beyond |x_v| = U.
+ * One class for the general bridge and both centres, which are its area maps with U = 0 and U > 0;
+ * their symmetric-load characteristics (4.31)-(4.32), (4.43) are consequences of this model (tested
+ * as oracles), not separate models (the book calls the symmetric load inconsistent with
+ * compressibility, and says to use (4.15) for any other load).
  * Inputs x_v (the spool opening x_v/x_vmax, unit "1", [-1, 1]), p_s, p_r, p_1, p_2 [Pa] (bar
  * ports). Outputs q_1 (into load port 1), q_2 (out of load port 2), q_s (from supply), q_r (to
  * return) [m^3/s] (L/min ports); all feed through from every input. No state.
@@ -40,7 +40,7 @@ typedef struct hk_valve4 {
 
 /* The variables, once (hk_model.h): inputs, outputs, parameters (SI).
  * Nominal parameters [illustrative]: a proportional valve, b = 20 mm, x_vmax = 0.5 mm (A_m = 1e-5 m^2,
- * the catalogue's example), critical centre, the seed's oil, 200 bar: q_b = 53.7 L/min. */
+ * the example), critical centre, the book's oil, 200 bar: q_b = 53.7 L/min. */
 #define HK_VALVE4_X(X)
 #define HK_VALVE4_U(X)                         \
   X(x_v, "1", -1.5, 1.5, 0, 1)                 \

@@ -1,4 +1,4 @@
-/* elastic_shaft.c - seed §3.5.2 (E7). */
+/* elastic_shaft.c - the book's §3.5.2. */
 #include "mechanics/elastic_shaft.h"
 
 #include "model_util.h"

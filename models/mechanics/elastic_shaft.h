@@ -1,7 +1,7 @@
 /* elastic_shaft.h - torsional spring and damper between two rotating bodies.
  *
- * Seed §3.5.2 (catalogue E7), eqs (3.100)-(3.101) and (1.132)-(1.134): the deflection
- * dtheta = theta_a - theta_b is the state, so nothing grows without bound (catalogue §0.2.7):
+ * Book §3.5.2, eqs (3.100)-(3.101) and (1.132)-(1.134): the deflection
+ * dtheta = theta_a - theta_b is the state, so nothing grows without bound:
  *   d(dtheta)/dt = w_a - w_b,    T = K_s dtheta + D_s (w_a - w_b).
  * State dtheta [rad]; inputs w_a, w_b [rad/s]; output T [N m], the torque the shaft applies
  * to body b (and the reaction on body a). T feeds through from both inputs (the damper).

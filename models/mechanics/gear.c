@@ -1,4 +1,4 @@
-/* gear.c - seed §3.2.3 (E2). */
+/* gear.c - the book's §3.2.3. */
 #include "mechanics/gear.h"
 
 #include "model_util.h"

@@ -1,9 +1,9 @@
 /* gear.h - ideal (lossless, rigid, massless) gear: a two-port without state.
  *
- * Seed §3.2.3 (catalogue E2), eqs (3.5)-(3.9): w_out = n w_in (3.8), T_out = T_in/n (3.9), so
+ * Book §3.2.3, eqs (3.5)-(3.9): w_out = n w_in (3.8), T_out = T_in/n (3.9), so
  * T_in w_in = T_out w_out (3.6): the gear stores and dissipates nothing. A reduction gear has
  * n < 1 ("gear ratio 10" is n = 1/10); n > 1 steps up.
- * Causality (catalogue §0.1, seed §1.4.7): the gear takes the input shaft's speed and the
+ * Causality (the book's §1.4.7): the gear takes the input shaft's speed and the
  * output side's torque, and returns the output speed and the torque it puts back on its input
  * shaft:
  *   inputs  w_in [rad/s] (speed of the input shaft), T_out [N m] (torque the output side

@@ -1,4 +1,4 @@
-/* inertia.c - seed §3.2.2 (E1). */
+/* inertia.c - the book's §3.2.2. */
 #include "mechanics/inertia.h"
 
 #include "model_util.h"

@@ -1,6 +1,6 @@
 /* inertia.h - rigid rotating body with viscous friction, driven by a torque.
  *
- * Seed §3.2.2 (catalogue E1), eq (3.1): J dw/dt = T - B w.
+ * Book §3.2.2, eq (3.1): J dw/dt = T - B w.
  * State w [rad/s]; input T [N m]; output w. Stored energy J w^2/2.
  */
 #ifndef HK_INERTIA_H

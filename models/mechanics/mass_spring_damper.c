@@ -1,4 +1,4 @@
-/* mass_spring_damper.c - seed §2.3.4. */
+/* mass_spring_damper.c - the book's §2.3.4. */
 #include "mechanics/mass_spring_damper.h"
 
 #include "model_util.h"

@@ -1,6 +1,6 @@
 /* mass_spring_damper.h - mass on a linear spring and damper, driven by a force.
  *
- * Seed §2.3.4 (Example: Mass-spring-damper), m x'' + c x' + k x = F.
+ * Book §2.3.4 (Example: Mass-spring-damper), m x'' + c x' + k x = F.
  * States x [m] (position), v [m/s] (velocity); input F [N]; outputs x, v.
  * Stored energy k x^2/2 + m v^2/2. Per-unit bases are 1 m, 1 m/s, 1 N: keep |x|, |v| and the
  * coefficients k/m, c/m, 1/m below about 3e4 for the Q15.16 build (init refuses otherwise).

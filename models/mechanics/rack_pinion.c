@@ -1,4 +1,4 @@
-/* rack_pinion.c - seed §3.2.5 (E3). */
+/* rack_pinion.c - the book's §3.2.5. */
 #include "mechanics/rack_pinion.h"
 
 #include "model_util.h"

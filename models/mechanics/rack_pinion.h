@@ -1,9 +1,9 @@
 /* rack_pinion.h - ideal rotation-to-translation transmission (wheel, rack and pinion, pulley):
  * a two-port without state.
  *
- * Seed §3.2.5 (catalogue E3), eqs (3.14)-(3.15): v = r w (3.14), F = T_L/r (3.15), so
+ * Book §3.2.5, eqs (3.14)-(3.15): v = r w (3.14), F = T_L/r (3.15), so
  * w T_L = v F: the transmission stores and dissipates nothing.
- * Causality as for the gear (E2, mechanics/gear.h): it takes the shaft speed and the force the
+ * Causality as for the gear (mechanics/gear.h): it takes the shaft speed and the force the
  * translating side applies, and returns the velocity and the torque back on the shaft:
  *   inputs  w [rad/s] (shaft speed), F [N] (force of the translating part on the rack, e.g.
  *           a translational spring's force);

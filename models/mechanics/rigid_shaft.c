@@ -1,4 +1,4 @@
-/* rigid_shaft.c - seed §3.2.2 (E1). */
+/* rigid_shaft.c - the book's §3.2.2. */
 #include "mechanics/rigid_shaft.h"
 
 #include "model_util.h"

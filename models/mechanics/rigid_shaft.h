@@ -1,11 +1,11 @@
 /* rigid_shaft.h - rigid rotating shaft with viscous friction, drive and load torque, and its
  * angle held wrapped.
  *
- * Seed §3.2.2 (catalogue E1), eqs (3.1)-(3.3): J dw/dt = T - T_L - B w, dtheta/dt = w.
+ * Book §3.2.2, eqs (3.1)-(3.3): J dw/dt = T - T_L - B w, dtheta/dt = w.
  *   P_m = T w is the power the drive delivers (3.2), P_L = T_L w the power into the load (3.3).
  * States: w [rad/s] (range +-1e4, base 1); theta [turns, scale HK_TURN = 2 pi rad, unit "rad"]
  *   in [-0.5, 0.5) after each step, the whole turns in the discrete state d[0] "theta_rev"
- *   (catalogue §0.2 item 7: an absolute angle that grows without bound would overflow Q15.16
+ *   (an absolute angle that grows without bound would overflow Q15.16
  *   and lose float resolution; the wrap in update subtracts exactly one turn).
  *   Total angle: hk_turns_to_rad(theta, rev).
  * Inputs: T, T_L [N m] (drive torque, load torque on the shaft; SI, scale 1).

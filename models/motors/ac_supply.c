@@ -1,4 +1,4 @@
-/* ac_supply.c - rotating stator voltage vector (excitation for E20/E21, seed §3.9 (3.292)). */
+/* ac_supply.c - rotating stator voltage vector (excitation for induction_motor, the book's §3.9 (3.292)). */
 #include "motors/ac_supply.h"
 
 #include "model_util.h"

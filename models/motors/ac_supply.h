@@ -3,9 +3,9 @@
  * Models are time-invariant (hk_model.h), so a sinusoidal supply enters as a model with a
  * state: the phase phi of the voltage vector, in turns, d phi/dt = f, and
  *   u_a = U cos(2 pi phi),  u_b = U sin(2 pi phi),
- * the stator-frame complex vector u^s = U e^{j 2 pi phi} of seed §3.9 (3.292) (catalogue E20):
+ * the stator-frame complex vector u^s = U e^{j 2 pi phi} of the book's §3.9 (3.292):
  * balanced phase voltages of amplitude U_ph give U = 1.5 U_ph with the book's
- * u^s = u_1 + u_2 e^{j gamma} + u_3 e^{j 2 gamma}. Feeds hk_induction_motor (E21).
+ * u^s = u_1 + u_2 e^{j gamma} + u_3 e^{j 2 gamma}. Feeds hk_induction_motor.
  * State phi [rad, scale 2 pi: turns] in [-0.5, 0.5), whole turns in d[0] (hk_wrap_turns:
  * |f| < 0.5/h). Inputs U [V] (amplitude of the voltage vector), f [Hz] (negative: reversed
  * rotation); a V/f ramp, if wanted, is the plant's choice of U(t), f(t). Outputs u_a, u_b [V]

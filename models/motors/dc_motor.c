@@ -1,4 +1,4 @@
-/* dc_motor.c - seed §3.3 (E5), and the per-unit armature shared by E18 and E19. */
+/* dc_motor.c - the book's §3.3, and the per-unit armature shared by dc_motor_field and dc_motor_fw. */
 #include "motors/dc_motor.h"
 
 hk_status hk_dc_armature_init(hk_dc_armature *a, double r_a, double l_a, double k, double j_m, double u_b,

@@ -1,6 +1,6 @@
 /* dc_motor.h - DC motor with constant field (permanent magnet), voltage input.
  *
- * Seed §3.3 (catalogue E5), eqs (3.27)-(3.31), (1.129)-(1.131), time-constant form (2.26)-(2.28)
+ * Book §3.3, eqs (3.27)-(3.31), (1.129)-(1.131), time-constant form (2.26)-(2.28)
  * with the sign erratum of (2.26) applied:
  *   L_a di_a/dt = u_a - R_a i_a - K w_m,   J_m dw_m/dt = K i_a - B_m w_m - T_L,   dtheta_m/dt = w_m,
  *   T = K_T i_a, e_a = K_E w_m, K_T = K_E = K (SI, (3.28)).
@@ -8,7 +8,7 @@
  * theta_m [rad, held in turns, scale HK_TURN, wrapped to [-0.5, 0.5) with the whole turns in
  * d[0]], T [N m]. None feeds through.
  *
- * Per-unit states (catalogue §0.3, DC motor row), bases from the parameters (xscale):
+ * Per-unit states (the per-unit convention of hk_model.h), bases from the parameters (xscale):
  *   i* = i_a / I_b, I_b = U_n/R_a (the stall current at the rated voltage U_n),
  *   w* = w_m / w_b, w_b = U_n/K (the no-load speed), theta in turns.
  * U_n only sets the bases: the physics does not depend on it (checked to round-off). Then
@@ -28,7 +28,7 @@
 #include "hk_model.h"
 #include "model_util.h"
 
-/** Per-unit armature and shaft coefficients shared by the DC motor models (E5, E18, E19). */
+/** Per-unit armature and shaft coefficients shared by the DC motor models (dc_motor, dc_motor_field, dc_motor_fw). */
 typedef struct hk_dc_armature {
   hk_real c_u;  /**< 1/(U_n T_a): u_a [V] to d(i*)/dt */
   hk_real a_e;  /**< 1/T_a */
@@ -52,7 +52,7 @@ double hk_dc_armature_energy(const hk_dc_armature *a, const hk_real *x);
 double hk_dc_armature_xscale(const hk_dc_armature *a, int i);
 
 /* The variables, once (hk_model.h): states, inputs, outputs, parameters (SI), discrete states.
- * Nominal parameters: the servo4 reference plant of ANCHORS.md. */
+ * Nominal parameters: the servo4 reference plant (plants/servo4.h). */
 #define HK_DC_MOTOR_X(X)                          \
   X(i_a, "A", -100, 100, 0, 1, HK_X_OTHER)     /* per-unit of I_b (xscale) */ \
   X(w_m, "rad/s", -100, 100, 0, 1, HK_X_OTHER) /* per-unit of w_b (xscale) */ \

@@ -1,4 +1,4 @@
-/* dc_motor_current.c - seed §3.4 (E6): the ideal current loop and the one with a lag. */
+/* dc_motor_current.c - the book's §3.4: the ideal current loop and the one with a lag. */
 #include "motors/dc_motor_current.h"
 
 HK_MODEL_TABLES(dc_motor_current, HK_DC_MOTOR_CURRENT);

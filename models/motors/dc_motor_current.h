@@ -1,9 +1,9 @@
 /* dc_motor_current.h - current-controlled DC motor: the drive as a torque source.
  *
- * Seed §3.4 (catalogue E6), eqs (3.58)-(3.59), (3.62): a fast current loop makes i_a = i_d, so
+ * Book §3.4, eqs (3.58)-(3.59), (3.62): a fast current loop makes i_a = i_d, so
  *   T = K_T i_d,   J_m dw_m/dt = K_T i_d - B_m w_m - T_L,   dtheta_m/dt = w_m,
- * the double integrator theta_m = (K_T i_d - T_L)/(J_m s^2) (B_m = 0). The catalogue's kernel
- * note: the high-gain loop u_a = K_i (i_d - i_a) (3.56) is not simulated (it puts a pole near
+ * the double integrator theta_m = (K_T i_d - T_L)/(J_m s^2) (B_m = 0). Note:
+ * the high-gain loop u_a = K_i (i_d - i_a) (3.56) is not simulated (it puts a pole near
  * -(R_a + K_i)/L_a, very stiff).
  * Two classes, one implementation:
  *   hk_dc_motor_current_class      ideal loop (T_i = 0): states w_m, theta_m; outputs w_m and

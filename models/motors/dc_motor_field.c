@@ -1,4 +1,4 @@
-/* dc_motor_field.c - seed §3.8.1-3.8.2 (E18). */
+/* dc_motor_field.c - the book's §3.8.1-3.8.2. */
 #include "motors/dc_motor_field.h"
 
 HK_MODEL_TABLES(dc_motor_field, HK_DC_MOTOR_FIELD);

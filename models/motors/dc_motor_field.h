@@ -1,6 +1,6 @@
 /* dc_motor_field.h - DC motor with an externally controlled field (separately excited).
  *
- * Seed §3.8.1-3.8.2 (catalogue E18), eqs (3.249)-(3.264) with the errata applied (linear field
+ * Book §3.8.1-3.8.2, eqs (3.249)-(3.264) with the errata applied (linear field
  * lambda_e = L_e i_e as in (3.262); the lambda_e i_a product is in the torque equation; J = J_m):
  *   dlambda_e/dt = u_e - R_e i_e,  i_e = lambda_e/L_e                                  (3.256)
  *   L_a di_a/dt = u_a - R_a i_a - k_e lambda_e w_m                                      (3.257)

@@ -1,4 +1,4 @@
-/* dc_motor_fw.c - seed §3.8.3 (E19). */
+/* dc_motor_fw.c - the book's §3.8.3. */
 #include "motors/dc_motor_fw.h"
 
 HK_MODEL_TABLES(dc_motor_fw, HK_DC_MOTOR_FW);

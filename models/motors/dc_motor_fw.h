@@ -1,6 +1,6 @@
 /* dc_motor_fw.h - DC motor with field weakening: the reduced model with a fast field loop.
  *
- * Seed §3.8.3 (catalogue E19), eqs (3.269)-(3.277), erratum (3.272) applied (lambda_e, not
+ * Book §3.8.3, eqs (3.269)-(3.277), erratum (3.272) applied (lambda_e, not
  * lambda_bar, in the derivative): the field follows its demand lambda_ed at once, so
  *   L_a di_a/dt = u - R_a i_a - k_f lambda_ed w_m,  J_m dw_m/dt = k_T lambda_ed i_a - T_L,
  *   dtheta_m/dt = w_m  (3.275)-(3.277), k_T = k_f,  u = sat(u_a, -U, U)  (3.269),

@@ -1,4 +1,4 @@
-/* induction_motor.c - seed §3.10 (E21): the stator-frame ab model and its electrical part. */
+/* induction_motor.c - the book's §3.10: the stator-frame ab model and its electrical part. */
 #include "motors/induction_motor.h"
 
 #include "model_util.h"
@@ -163,7 +163,7 @@ static void partials_el(const void *inst, const hk_real *x, const int32_t *d, co
 
 /* ---- energy --------------------------------------------------------------------------- */
 
-/* (sigma L_S |i_S|^2 + |lambda_R|^2/L_R)/3 (catalogue E21, 2/3 complex-vector scaling) */
+/* (sigma L_S |i_S|^2 + |lambda_R|^2/L_R)/3 (2/3 complex-vector scaling) */
 static double energy_el(const void *inst, const hk_real *x, const int32_t *d) {
   const hk_induction_motor *m = inst;
   (void)d;

@@ -1,7 +1,7 @@
 /* induction_motor.h - squirrel-cage induction motor, stator-frame "ab" model, voltage-fed.
  *
- * Seed §3.10 (catalogue E21; general AC machine §3.9, E20), eqs (3.343)-(3.353) with the
- * catalogue's errata applied ((3.349) reads R_R, not R_r; (3.346) ends in Im[i_S (lambda_R)^*]):
+ * Book §3.10 (general AC machine §3.9), eqs (3.343)-(3.353) with the
+ * errata applied ((3.349) reads R_R, not R_r; (3.346) ends in Im[i_S (lambda_R)^*]):
  *   di_a/dt = -a_i i_a + (R_R kappa/L_R) lambda_a + kappa w_e lambda_b + u_a/(sigma L_S)  (3.348)
  *   di_b/dt = -a_i i_b + (R_R kappa/L_R) lambda_b - kappa w_e lambda_a + u_b/(sigma L_S)  (3.349)
  *   dlambda_a/dt = -(R_R/L_R) lambda_a - w_e lambda_b + (R_R M/L_R) i_a                   (3.350)
@@ -9,21 +9,21 @@
  *   J_m dw_m/dt = T - T_L - B_m w_m,   T = p mu (lambda_a i_b - lambda_b i_a)             (3.352)
  * with sigma = 1 - M^2/(L_S L_R), kappa = M/(sigma L_S L_R), mu = (2/3) M/L_R (3.353),
  * a_i = (L_R^2 R_S + M^2 R_R)/(L_R^2 L_S sigma) and the electrical speed w_e = p w_m: p pole
- * pairs multiply the torque by p and the speed in (3.348)-(3.351) (catalogue E21 test 5; p = 1
+ * pairs multiply the torque by p and the speed in (3.348)-(3.351) (p = 1
  * is the book). Complex-vector scaling u^s = u_1 + u_2 e^{j gamma} + u_3 e^{j 2 gamma},
  * gamma = 120 deg (3.292): balanced phases of amplitude X give |x^s| = 1.5 X, and the
  * three-phase power is (2/3) Re(u^s i^s*).
  *
  * Why the stator frame: the flux-frame "dq" model (3.371)-(3.375) divides by |lambda_R| (3.364),
- * singular at zero flux, e.g. starting a de-energised machine (seed line 4952). It is not the
+ * singular at zero flux, e.g. starting a de-energised machine. It is not the
  * plant: the dq quantities are outputs computed from the ab states, rho = atan2(lambda_b,
  * lambda_a), i_Sd + j i_Sq = i^s e^{-j rho}, |lambda_R| = Re(lambda^s e^{-j rho}); while
  * max(|lambda_a|, |lambda_b|) < HK_INDUCTION_MOTOR_FLUX_MIN lambda_b the angle is declared 0
  * (i_Sd = i_a, i_Sq = i_b, |lambda_R| = sqrt(lambda_a^2 + lambda_b^2)).
  *
- * Per-unit bases (catalogue §0.3, AC machine row): U_b [V] (rated stator voltage-vector
+ * Per-unit bases (the per-unit convention of hk_model.h): U_b [V] (rated stator voltage-vector
  * amplitude), I_b [A] (rated current), w_b [rad/s] (rated electrical frequency) are parameters
- * (nominal: the catalogue's test machine, 100 V, 10 A, 2 pi 50 rad/s); lambda_b = U_b/w_b.
+ * (nominal: a test machine, 100 V, 10 A, 2 pi 50 rad/s); lambda_b = U_b/w_b.
  * Time stays in seconds (the kernel's step), so per-unit derivatives are in p.u./s.
  *   state      base          range (p.u.)   nominal envelope
  *   i_a, i_b   I_b           +-1000         |i| <= ~10 (start-up inrush 3-8 p.u.)
@@ -35,7 +35,7 @@
  * di/dt = u/(sigma L_S I_b) = (U_b/(sigma L_S I_b)) u_pu = w_b u_pu/(sigma l_S) with the
  * per-unit transient inductance sigma l_S = sigma L_S w_b I_b/U_b (typically 0.05-0.3 p.u.):
  * below 6300 p.u./s at rated voltage for sigma l_S >= 0.05, where an SI current state of a small
- * machine would need 1e5-1e6 A/s. 1/(sigma L_S), the large coefficient (catalogue: sigma ~
+ * machine would need 1e5-1e6 A/s. 1/(sigma L_S), the large coefficient (sigma ~
  * 0.05-0.1), enters only as 1/(sigma L_S I_b) on the SI voltage (10.3 for the test machine).
  * init refuses, naming the coefficient, any coefficient the build cannot hold, and refuses
  * (naming I_b) bases whose rated inrush slope U_b/(sigma L_S I_b) exceeds a quarter of the
@@ -51,7 +51,7 @@
  * inputs u_a, u_b, w_m [rad/s], the seven electrical outputs, so a shaft model (inertia,
  * friction) outside the motor closes the loop without an algebraic loop.
  *
- * Energy (catalogue E21, [derived, checked]; the book's (3.434)-(3.435) rescaled by 2/3):
+ * Energy ([derived, checked]; the book's (3.434)-(3.435) rescaled by 2/3):
  *   W = (sigma L_S |i_S|^2 + |lambda_R|^2/L_R)/3 + J_m w_m^2/2,
  *   dW/dt = (2/3)(u_a i_a + u_b i_b) - (2/3)(R_S |i_S|^2 + R_R |i_R|^2) - T_L w_m - B_m w_m^2,
  *   i_R = (lambda_R - M i_S)/L_R.
@@ -101,7 +101,7 @@ typedef hk_induction_motor hk_induction_motor_el;
 
 /* The variables, once (hk_model.h). The electrical part's lists open the motor's, so both classes share the
  * indices 0..3 of the states, 0..6 of the outputs (and the code behind them). The states are per-unit: their bases
- * come from xscale (I_b, lambda_b); the scales here are the nominal ones. Nominal parameters: the catalogue's E21
+ * come from xscale (I_b, lambda_b); the scales here are the nominal ones. Nominal parameters: the
  * test machine (energy check, 100 V at 50 Hz). */
 #define HK_INDUCTION_MOTOR_EL_X(X)                    \
   X(i_a, "A", -1000, 1000, 0, 10, HK_X_OTHER)         \

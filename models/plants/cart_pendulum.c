@@ -1,5 +1,5 @@
-/* cart_pendulum.c - the inverted pendulum on a cart driven by a DC motor (seed §7.5.1, catalogue
- * models-ch6-13.md §3.5): the rigs/cart_pendulum model with a 4096-count encoder on the pendulum,
+/* cart_pendulum.c - the inverted pendulum on a cart driven by a DC motor (book §7.5.1):
+ * the rigs/cart_pendulum model with a 4096-count encoder on the pendulum,
  * started hanging and swinging 0.2 rad with the motor off, as the rig is found (--init
  * cart.th=0.05 starts it near the upright, for a balancing controller).
  *
@@ -41,7 +41,7 @@ static void defaults(hk_system *s) { (void)hk_sys_set_initial(s, "cart.th", 3.14
 const hk_plant hk_plant_cart_pendulum = {
     "cart_pendulum",
     "inverted pendulum on a cart driven by a DC motor, hanging, swinging 0.2 rad; voltage in, cart, angle "
-    "and encoder out (seed §7.5.1)",
+    "and encoder out (book §7.5.1)",
     {CP_METHODS, CP_METHODS, CP_METHODS},
     HK_ROSENBROCK2,
     1e-3,

@@ -1,10 +1,10 @@
 /* cylinder_balance.c - a vertical single-rod cylinder holding a hanging load through a balance
- * (counterbalance) valve, controlled by a four-way valve: the crane circuit of seed §4.7.3
- * (catalogue H7 + H10 with H3, H8), (4.333)-(4.339) with the consistent signs of the catalogue's
- * erratum to (4.336).
+ * (counterbalance) valve, controlled by a four-way valve: the crane circuit of the book's §4.7.3
+ * (balance_valve + cylinder with valve4, chamber), (4.333)-(4.339) with the consistent signs of
+ * the erratum to (4.336).
  *
- *   u -> sv (servo valve) -x_v-> valve (H3, U = 0) on 200 bar supply, return at 0
- *   valve port A -> pipe_a (H8 chamber V_A, (4.335)) -> bv (H7: inlet p_1 = cylinder chamber 1,
+ *   u -> sv (servo valve) -x_v-> valve (valve4, U = 0) on 200 bar supply, return at 0
+ *   valve port A -> pipe_a (chamber V_A, (4.335)) -> bv (balance_valve: inlet p_1 = cylinder chamber 1,
  *   outlet p_2 = pipe A, pilot p_p = chamber 2) -> cyl chamber 1;  valve port B -> chamber 2
  *   (pipe B lumped into V20, (4.338));  F_L = m g on the rod (x positive upward).
  *   pipe_a.q_in = valve.q_1, pipe_a.q_out = bv.q_21 = cyl.q1 (the flow into chamber 1),
@@ -25,7 +25,7 @@
  * Starts holding at mid-stroke; default input u = 0.3 (lifting at about 0.09 m/s).
  *
  * Default method rosenbrock2 (L-stable) at h = 1e-4 s, and why: pipe A is a small volume between
- * two restrictions (the H7 hazard: V_A is a stiff node). While the load is lifted slowly, the
+ * two restrictions (the balance_valve hazard: V_A is a stiff node). While the load is lifted slowly, the
  * flow through the check path A_c is small, its drop lies inside the laminar band of (4.13)
  * (about 2 bar wide here) and the node's pole beta K/V_A is near 1e5 1/s (h lambda = 10 at
  * 1e-4). RK4 at 1e-4 is unstable there: the pipe pressure flips up and down by 3 bar from step
@@ -110,7 +110,7 @@ static void defaults(hk_system *s) {
 const hk_plant hk_plant_cylinder_balance = {
     "cylinder_balance",
     "vertical single-rod cylinder holding 500 kg through a balance valve, four-way valve at 200 bar; "
-    "spool command in, position and pressures out (seed §4.7.3)",
+    "spool command in, position and pressures out (book §4.7.3)",
     {CB_FLOAT, CB_FLOAT, 0},
     HK_ROSENBROCK2,
     1e-4,

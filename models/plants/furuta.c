@@ -1,4 +1,4 @@
-/* furuta.c - the Furuta (rotary inverted) pendulum (seed §7.6, catalogue models-ch6-13.md §3.6):
+/* furuta.c - the Furuta (rotary inverted) pendulum (book §7.6):
  * the rigs/furuta model (QUBE-Servo-2-like arm and pendulum, motor armature inside) with
  * 2048-count encoders on the arm and the pendulum, started hanging and swinging 0.2 rad with the
  * motor off (--init furuta.th2=0.05 starts it near the upright).
@@ -47,7 +47,7 @@ static void defaults(hk_system *s) { (void)hk_sys_set_initial(s, "furuta.th2", 3
 const hk_plant hk_plant_furuta = {
     "furuta",
     "Furuta pendulum (rotary arm, motor armature inside), hanging, swinging 0.2 rad; voltage in, angles "
-    "and encoders out (seed §7.6)",
+    "and encoders out (book §7.6)",
     {FU_METHODS, FU_METHODS, FU_METHODS},
     HK_ROSENBROCK2,
     1e-3,

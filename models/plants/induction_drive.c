@@ -1,19 +1,19 @@
-/* induction_drive.c - the induction_drive plant: a squirrel-cage induction motor (E21, stator
+/* induction_drive.c - the induction_drive plant: a squirrel-cage induction motor (induction_motor, stator
  * frame) started direct on line from a rotating 100 V, 50 Hz supply, turning a load inertia with
- * Coulomb, Stribeck and viscous friction (Karnopp, F3, exact sticking).
+ * Coulomb, Stribeck and viscous friction (karnopp, exact sticking).
  *
- *   U, f -> supply -> u_a, u_b -> motor (electrical part, E21) -T-> load (F3 rotational)
+ *   U, f -> supply -> u_a, u_b -> motor (induction_motor_el) -T-> load (karnopp_rot)
  *   load.w -> motor.w_m
  *
  * The motor's electrical part takes the shaft speed as an input, and the shaft with its
- * friction is one model (Karnopp needs the applied torque, not the speed, while stuck; catalogue
- * §0.1); T depends on the motor's states only, so there is no algebraic loop.
- * Parameters: the catalogue's E21 machine (R_S = 1, R_R = 0.8, L_S = L_R = 0.1, M = 0.095 H,
- * p = 1; bases 100 V, 10 A, 2 pi 50 rad/s); load J = 0.02 kg m^2 (the catalogue's J) with
+ * friction is one model (Karnopp needs the applied torque, not the speed, while stuck);
+ * T depends on the motor's states only, so there is no algebraic loop.
+ * Parameters: the induction_motor test machine (R_S = 1, R_R = 0.8, L_S = L_R = 0.1, M = 0.095 H,
+ * p = 1; bases 100 V, 10 A, 2 pi 50 rad/s); load J = 0.02 kg m^2 (the test machine's J) with
  * T_c = 0.1, T_s = 0.15 N m, w_s = 0.1 rad/s, viscous 1e-3 N m s/rad, Karnopp band 0.1 rad/s
  * (the band rule delta >= h max|T_a +- T_s|/J holds up to 20 N m at h = 1e-4).
  * Default method RK4 at h = 1e-4 s (200 steps per supply period: phase error ~1e-7 rad per
- * cycle, catalogue E21), in every build: the fastest mode is the transient stator time constant
+ * cycle), in every build: the fastest mode is the transient stator time constant
  * (about 5.5 ms), far inside RK4's region; the stator-frame states are AC, so an L-stable
  * method buys nothing, and in Q15.16 Rosenbrock's J k1 products do not fit this machine.
  */
@@ -55,7 +55,7 @@ static void defaults(hk_system *s) {
 
 const hk_plant hk_plant_induction_drive = {
     "induction_drive",
-    "induction motor (E21) started on 100 V 50 Hz, load inertia with Coulomb + viscous friction (F3)",
+    "induction motor (book §3.10) started on 100 V 50 Hz, load inertia with Coulomb + viscous friction (§5.2)",
     {DRIVE_FLOAT, DRIVE_FLOAT, DRIVE_FIXED},
     HK_RK4,
     1e-4,

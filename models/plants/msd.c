@@ -1,4 +1,4 @@
-/* msd.c - the mass-spring-damper plant (seed §2.3.4): a first runnable plant. */
+/* msd.c - the mass-spring-damper plant (the book's §2.3.4): a first runnable plant. */
 #include "plants/plants.h"
 
 #include "mechanics/mass_spring_damper.h"
@@ -13,5 +13,5 @@ static hk_status build(hk_system *s) {
 }
 
 const hk_plant hk_plant_msd = {
-    "msd", "mass-spring-damper m = 1 kg, k = 4 N/m, c = 0.4 N s/m from x = 1 m (seed §2.3.4)",
+    "msd", "mass-spring-damper m = 1 kg, k = 4 N/m, c = 0.4 N s/m from x = 1 m (book §2.3.4)",
     {HK_ALL_METHODS, HK_ALL_METHODS, HK_ALL_METHODS}, HK_RK4, 1e-3, 10.0, build, NULL, NULL};

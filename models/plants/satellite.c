@@ -1,5 +1,5 @@
-/* satellite.c - a satellite in a circular low Earth orbit with the gravity-gradient torque (seed
- * §8.9.4-8.9.5, catalogue models-ch6-13.md §3.3): the attitude/satellite_gg model with
+/* satellite.c - a satellite in a circular low Earth orbit with the gravity-gradient torque (book
+ * §8.9.4-8.9.5): the attitude/satellite_gg model with
  * J = diag(10, 12, 8) kg m^2 (Jy > Jx > Jz: the Lagrange region, gravity-gradient stable), orbit
  * rate w0 = 1.1e-3 rad/s (R_c = 7578 km, a 95-minute orbit), started 0.1, 0.2, 0.1 rad in roll,
  * pitch and yaw from the orbit frame with the orbit's rate: it librates (pitch period 2 pi/(w0
@@ -41,7 +41,7 @@ static void defaults(hk_system *s) {
 const hk_plant hk_plant_satellite = {
     "satellite",
     "satellite in a circular LEO orbit with the gravity-gradient torque, librating from 0.1/0.2/0.1 rad; "
-    "control torque in, quaternion, gyro rates and roll-pitch-yaw out (seed §8.9)",
+    "control torque in, quaternion, gyro rates and roll-pitch-yaw out (book §8.9)",
     {SAT_METHODS, SAT_METHODS, 0},
     HK_RK4,
     0.5,

@@ -2,13 +2,13 @@
  * LuGre friction, driven by its armature voltage and read back through an encoder and a noisy
  * current sensor, the way a servo test bench has it.
  *
- *   u_a -> motor (E5) -w_m-> gear (E2, n = 0.1) -w_out-> shaft (E7 coupling) <-w- load (E1)
- *          motor.T_L <-T_in- gear <-T_out- shaft.T -> load.T;  load.w -> friction (F6) -> load.T_L
+ *   u_a -> motor (dc_motor) -w_m-> gear (n = 0.1) -w_out-> shaft (two_mass coupling) <-w- load (rigid_shaft)
+ *          motor.T_L <-T_in- gear <-T_out- shaft.T -> load.T;  load.w -> friction (lugre) -> load.T_L
  *   load.theta -> encoder (4096 counts/rev, speed over 1 ms);  motor.i_a -> noise (0.01 A, seed 1)
  *
- * Parameters (SI): motor R_a = 1, L_a = 1e-3, K = 0.05, J_m = 1e-4 (ANCHORS.md's servo4 motor);
+ * Parameters (SI): motor R_a = 1, L_a = 1e-3, K = 0.05, J_m = 1e-4 (the servo4 motor, plants/servo4.h);
  * gear n = 0.1; shaft K_s = 50 N m/rad, D_s = 0.05 (zeta 0.05 on the 100 rad/s shaft mode); load J_L = 1e-2 (n^2 J_L = J_m), B_L = 1e-3;
- * LuGre on the load (ANCHORS.md's servo5 kind of contact, scaled to the geared load):
+ * LuGre on the load (a typical servo contact, scaled to the geared load):
  * sigma_0 = 1e3 N m/rad, sigma_1 = 0.01, sigma_2 = 0.01 N m s/rad (passive: sigma_1 <=
  * sigma_2 F_c/(F_s - F_c) = 0.0167, (5.54)), F_c = 0.05, F_s = 0.08 N m, w_s = 0.05 rad/s.
  * At 12 V the load turns at about 23 rad/s.
@@ -46,7 +46,7 @@ HK_STATIC_ASSERT_(sizeof(hk_lugre_rot_params) == sizeof(hk_lugre_step_rot_params
 
 hk_servo_set hk_servo_set_nominal(void) {
   hk_servo_set p;
-  p.motor = hk_dc_motor_nominal; /* the model's nominal is ANCHORS.md's servo4 motor */
+  p.motor = hk_dc_motor_nominal; /* the model's nominal is the servo4 motor (plants/servo4.h) */
   p.gear = hk_gear_nominal;      /* n = 0.1 */
   p.shaft = hk_elastic_shaft_nominal;
   p.shaft.D_s = 0.05;

@@ -2,7 +2,7 @@
 #include "plants/servo4.h"
 
 static hk_status build_with(hk_system *s, double l_a) {
-  hk_dc_motor_params pm = hk_dc_motor_nominal; /* the models' nominal values are ANCHORS.md's servo4 */
+  hk_dc_motor_params pm = hk_dc_motor_nominal; /* the models' nominal values are servo4's */
   pm.L_a = l_a;
   /* instances live in the system's own arena: any number of servo4 systems can coexist */
   hk_status st = hk_sys_add(s, &hk_dc_motor_class, "motor", NULL, 0, hk_dc_motor_pv(&pm));
@@ -32,7 +32,7 @@ static void defaults(hk_system *s) { hk_sys_set_input(s, hk_sys_find_input(s, "u
 #define SERVO_FIXED (HK_M(HK_EULER) | HK_M(HK_HEUN) | HK_M(HK_MIDPOINT) | HK_M(HK_RK4) | HK_M(HK_DOPRI5))
 
 const hk_plant hk_plant_servo4 = {
-    "servo4", "DC motor driving an elastic two-mass load at 12 V (seed §3.5; ANCHORS.md)",
+    "servo4", "DC motor driving an elastic two-mass load at 12 V (book §3.5)",
     {SERVO_DOUBLE, SERVO_DOUBLE, SERVO_FIXED}, HK_RK4, 1e-4, 2.0, build, defaults, NULL};
 
 /* L_a = 1e-5 puts the electrical pole at h*lambda = -10 for h = 1e-4: explicit methods diverge;

@@ -1,7 +1,7 @@
 /* servo4.h - the servo4 reference plant: DC motor driving an elastic two-mass load.
  *
- * Seed §3.5 (catalogue E5 + E7 + E1): x = [i_a*, w_m*, theta_m, dtheta, w_L], parameters of
- * ANCHORS.md (R_a = 1, L_a = 1e-3, K = 0.05, J_m = 1e-4, K_s = 50, D_s = 0.01, J_L = 1e-3,
+ * Book §3.5: x = [i_a*, w_m*, theta_m, dtheta, w_L], parameters of
+ * the reference plant (R_a = 1, L_a = 1e-3, K = 0.05, J_m = 1e-4, K_s = 50, D_s = 0.01, J_L = 1e-3,
  * B_L = 1e-3, u = 12 V). The motor's states are per-unit (dc_motor.h: I_b = U_n/R_a = 12 A,
  * w_b = U_n/K = 240 rad/s with U_n = 12 V), theta_m is in turns, wrapped after every step with
  * the whole turns in d[0]; dtheta [rad] and w_L [rad/s] are SI. Steady state i_a = 3.428571 A,

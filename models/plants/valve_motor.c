@@ -1,18 +1,18 @@
-/* valve_motor.c - the valve-controlled hydraulic motor (seed §4.4, catalogue H11): a servo valve
+/* valve_motor.c - the valve-controlled hydraulic motor (book §4.4): a servo valve
  * stage positions the spool of a critical-centre four-way valve on a 200 bar supply, the valve
  * feeds a rotary motor that turns an inertia load with LuGre friction, read back through an
  * encoder and the two chamber pressures.
  *
- *   u -> sv (servo valve, w_n 628 rad/s, zeta 0.7) -x_v-> valve (H3/H4, U = 0)
+ *   u -> sv (servo valve, w_n 628 rad/s, zeta 0.7) -x_v-> valve (valve4, U = 0)
  *   valve.q_1 -> motor.q1, valve.q_2 -> motor.q2, motor.p1 -> valve.p_1, motor.p2 -> valve.p_2
- *   motor.w -> friction (F6, continuous LuGre) -T-> motor.T_L;  motor.theta -> encoder (4096 counts/rev)
+ *   motor.w -> friction (lugre, continuous) -T-> motor.T_L;  motor.theta -> encoder (4096 counts/rev)
  *
- * Parameters (SI): valve b = 20 mm, x_vmax = 0.5 mm, p_s = 200 bar, p_r = 0, the seed's oil
+ * Parameters (SI): valve b = 20 mm, x_vmax = 0.5 mm, p_s = 200 bar, p_r = 0, the book's oil
  * (q_b = C_d b x_vmax sqrt(p_s/rho) = 53.7 L/min), null leakage C_lk = 1e-13 m^3/(s Pa) per land
- * (the measured null leakage the book asks for, line 5540). Motor: the book's Figure 4.12 case,
+ * (the measured null leakage the book asks for). Motor: the book's Figure 4.12 case,
  * D_m = 1e-5 m^3/rad, V1 = V2 = 1e-4 m^3, beta = 1e9 Pa, C_im = 4e-12 m^3/(s Pa), J_t = 0.0125
- * kg m^2 (motor and load lumped: a rigid coupling of two inertias is one inertia, catalogue
- * §0.2), so w_h = 400 rad/s and zeta_h = 0.1 at null (4.101); p_floor = -0.9 bar (about vacuum
+ * kg m^2 (motor and load lumped: a rigid coupling of two inertias is one inertia),
+ * so w_h = 400 rad/s and zeta_h = 0.1 at null (4.101); p_floor = -0.9 bar (about vacuum
  * in gauge pressure: cavitation is not modelled, the clamp is counted and its fluid accounted,
  * hyd_act_util.h). Friction on the load: sigma_0 = 1e4 N m/rad, sigma_1 = 0.02, sigma_2 = 0.02
  * N m s/rad (passive: sigma_1 <= sigma_2 F_c/(F_s - F_c) = 0.04), F_c = 2, F_s = 3 N m,
@@ -98,7 +98,7 @@ static void defaults(hk_system *s) {
 const hk_plant hk_plant_valve_motor = {
     "valve_motor",
     "servo valve, critical-centre four-way valve at 200 bar, hydraulic motor, inertia with LuGre friction; "
-    "spool command in, encoder and pressures out (seed §4.4)",
+    "spool command in, encoder and pressures out (book §4.4)",
     {VM_FLOAT, VM_FLOAT, 0},
     HK_ROSENBROCK2,
     1e-4,

@@ -1,4 +1,4 @@
-/* ball_beam.c - seed §7.4 / §7.9.4 / §8.2.6 (catalogue §3.4): ball and beam, torque input. */
+/* ball_beam.c - the book's §7.4 / §7.9.4 / §8.2.6: ball and beam, torque input. */
 #include "rigs/ball_beam.h"
 
 HK_MODEL_TABLES(ball_beam, HK_BALL_BEAM);

@@ -1,7 +1,7 @@
 /* ball_beam.h - ball rolling without slipping in the track of a beam driven by a torque.
  *
- * Seed §7.4 (Newton-Euler, (7.107)-(7.143)), §7.9.4 (Kane, (7.271)-(7.272)), §8.2.6 (Lagrange,
- * (8.25)-(8.35)); catalogue models-ch6-13.md §3.4. n_2 points down (g = g n_2), x runs along the
+ * Book §7.4 (Newton-Euler, (7.107)-(7.143)), §7.9.4 (Kane, (7.271)-(7.272)), §8.2.6 (Lagrange,
+ * (8.25)-(8.35)). n_2 points down (g = g n_2), x runs along the
  * track from the beam axis, the ball centre is at x b_1 - R b_2 (above the track at theta = 0);
  * theta > 0 tilts the track so that the ball rolls towards +x. The model integrated is the
  * Newton-Euler pair (7.133)-(7.134) solved for the accelerations, with a viscous beam bearing
@@ -11,7 +11,7 @@
  * This is the Lagrange form M q'' = b of (8.34)-(8.35) exactly: with m_e = m + J_2/R^2,
  * M = [[J_1 + m x^2 + m_e R^2, m_e R], [m_e R, m_e]] and det M = (J_1 + m x^2) m_e, so the closed-form
  * inverse [[1, -R], [-R, R^2 + J_x/m_e]]/J_x is what the pair above applies (no 1/R, no 1/R^2: the
- * catalogue's conditioning hazard of (8.35) does not arise); the tests check both derivations.
+ * conditioning hazard of (8.35) does not arise); the tests check both derivations.
  *
  * Input: the beam torque T [N m] (the book's input; a servo-driven rig is this model under the
  * user's angle loop: T from a controller or a motor model). No stops: the model holds while the
@@ -31,7 +31,7 @@
  * Stored energy (7.135): V = J_1 theta'^2/2 + J_2 (theta' + x'/R)^2/2 + m((x' + R theta')^2 +
  * (x theta')^2)/2 + m g (R cos theta - x sin theta), dV/dt = T theta' - B_1 theta'^2 (7.136).
  * Linearisation at rest at 0 (exact in R; (7.141)-(7.142) drop the R theta'' term, and (7.143)
- * has an erratum, catalogue §7): s^4 + (m g R/J_1) s^2 - rho m g^2/J_1 = 0, which tends to
+ * has an erratum): s^4 + (m g R/J_1) s^2 - rho m g^2/J_1 = 0, which tends to
  * s^4 = (5/7) m g^2/J_1 as R -> 0: two real poles, two imaginary. The ball's transfer from theta
  * is the double integrator x'' = rho g theta.
  * Nominal parameters [illustrative]: a 0.43 m lab beam (Quanser BB01-like track), steel ball
@@ -62,7 +62,7 @@ typedef struct hk_ball_beam {
 } hk_ball_beam;
 
 /* The variables, once (hk_model.h). Nominal parameters [illustrative]: a 0.43 m lab beam with a
- * 1" steel ball (catalogue §3.4 gives no numbers); J_2 = 2 m R^2/5 (7.118). */
+ * 1" steel ball (the book gives no numbers); J_2 = 2 m R^2/5 (7.118). */
 #define HK_BALL_BEAM_X(X)                                                                   \
   X(theta, "rad", -1, 1, 0, HK_TURN, HK_X_POS)       /* turns, wrapped */                   \
   X(x, "m", -4, 4, 0, 1, HK_X_POS)                   /* per-unit of x_b = L/2 (xscale) */   \

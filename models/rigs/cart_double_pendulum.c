@@ -1,4 +1,4 @@
-/* cart_double_pendulum.c - seed §7.5.2 (catalogue §3.5): cart, two pendula, DC motor. */
+/* cart_double_pendulum.c - the book's §7.5.2: cart, two pendula, DC motor. */
 #include "rigs/cart_double_pendulum.h"
 
 HK_MODEL_TABLES(cart_double_pendulum, HK_CART_DOUBLE_PENDULUM);

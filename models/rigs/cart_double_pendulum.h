@@ -1,9 +1,9 @@
 /* cart_double_pendulum.h - two independent inverted pendula on one cart driven by a DC motor
- * through a pulley, voltage input (the "double inverted pendulum" of the seed: two pendula side
+ * through a pulley, voltage input (the "double inverted pendulum" of the book: two pendula side
  * by side, not one on top of the other).
  *
- * Seed §7.5.2 (catalogue models-ch6-13.md §3.5), eqs (7.169)-(7.171) with the motor inserted by
- * (7.172), F = (K_T/r) i_a - (J_m/r^2) dv/dt, and its armature (seed §3.3, E5, (3.27)):
+ * Book §7.5.2, eqs (7.169)-(7.171) with the motor inserted by
+ * (7.172), F = (K_T/r) i_a - (J_m/r^2) dv/dt, and its armature (the book's §3.3, (3.27)):
  *   Mt dv/dt + sum_k m_k L_k cos(th_k) dw_k/dt = sum_k m_k L_k w_k^2 sin(th_k) + (K/r) i_a - b v + F_d,
  *   m_k L_k^2 dw_k/dt + m_k L_k cos(th_k) dv/dt = m_k g L_k sin(th_k),   k = b, c,
  *   L_a di_a/dt = u_a - R_a i_a - (K/r) v,        Mt = m_v + J_m/r^2 + m_b + m_c,

@@ -1,4 +1,4 @@
-/* cart_pendulum.c - seed §7.5.1 (catalogue §3.5): cart, one pendulum, DC motor. */
+/* cart_pendulum.c - the book's §7.5.1: cart, one pendulum, DC motor. */
 #include "rigs/cart_pendulum.h"
 
 HK_MODEL_TABLES(cart_pendulum, HK_CART_PENDULUM);

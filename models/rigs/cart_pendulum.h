@@ -1,8 +1,8 @@
 /* cart_pendulum.h - inverted pendulum on a cart driven by a DC motor through a pulley (or rack
  * and pinion), voltage input: the classic laboratory rig.
  *
- * Seed §7.5.1 (catalogue models-ch6-13.md §3.5, ranked 8), eqs (7.153)-(7.154) with the motor
- * of (7.157)-(7.162) (m = m_v + J_m/r^2) and its armature (seed §3.3, E5, (3.27)) added:
+ * Book §7.5.1, eqs (7.153)-(7.154) with the motor
+ * of (7.157)-(7.162) (m = m_v + J_m/r^2) and its armature (the book's §3.3, (3.27)) added:
  *   (Mt) dv/dt + m_b L_b cos(th) dw/dt = m_b L_b w^2 sin(th) + (K/r) i_a - b v + F_d,
  *   m_b L_b^2 dw/dt + m_b L_b cos(th) dv/dt = m_b g L_b sin(th),
  *   L_a di_a/dt = u_a - R_a i_a - (K/r) v,          Mt = m_v + J_m/r^2 + m_b,

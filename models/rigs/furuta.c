@@ -1,4 +1,4 @@
-/* furuta.c - seed §7.6 (catalogue §3.6): Furuta pendulum with its DC motor. */
+/* furuta.c - the book's §7.6: Furuta pendulum with its DC motor. */
 #include "rigs/furuta.h"
 
 HK_MODEL_TABLES(furuta, HK_FURUTA);

@@ -1,8 +1,8 @@
 /* furuta.h - Furuta (rotary inverted) pendulum: an arm turning about the vertical axis, driven
  * by a DC motor (voltage input), with a point-mass pendulum on a horizontal pivot at its tip.
  *
- * Seed §7.6 (catalogue models-ch6-13.md §3.6, ranked 9), eqs (7.193)-(7.194) ((8.46) with its
- * erratum corrected, theta1-dot -> theta1-ddot), the motor armature (seed §3.3, E5, (3.27))
+ * Book §7.6, eqs (7.193)-(7.194) ((8.46) with its
+ * erratum corrected, theta1-dot -> theta1-ddot), the motor armature (the book's §3.3, (3.27))
  * added on the arm shaft (direct drive; a gearbox is referred into K and J1):
  *   (J1 + m L1^2 + m L2^2 s^2) dw1/dt - m L1 L2 c dw2/dt
  *       = K i_a - b1 w1 + T_d - m L1 L2 w2^2 s - 2 m L2^2 w1 w2 s c,

@@ -1,16 +1,16 @@
-/* rig_util.h - what the laboratory rigs share (seed ch. 7, catalogue models-ch6-13.md §3.5-3.6):
+/* rig_util.h - what the laboratory rigs share (the book's ch. 7):
  * the armature of the driving DC motor in per-unit current, the sine and cosine of an angle
  * held in turns, and the cart carrying N independent point-mass pendula (N = 1: §3.5 (7.161)-
  * (7.162); N = 2: (7.169)-(7.172)), used by cart_pendulum and cart_double_pendulum.
  *
- * Armature (seed §3.3, catalogue E5, (3.27)): L_a di_a/dt = u_a - R_a i_a - K e_rate, with the
+ * Armature (the book's §3.3, (3.27)): L_a di_a/dt = u_a - R_a i_a - K e_rate, with the
  * current per-unit of I_b = U_n/R_a (the stall current at the base voltage U_n):
  *   d(i*)/dt = u_a/(U_n T_a) - i* / T_a - (K_e/(U_n T_a)) rate,   T_a = L_a/R_a,
  * where rate is the driven coordinate's SI rate (cart v [m/s] with K_e = K/r, or the arm rate
  * [rad/s] with K_e = K). Why the armature is inside the rig models rather than the dc_motor
- * model (E5) connected through rack_pinion (E3): the motor shaft (J_m) and the cart are both
+ * model (dc_motor) connected through rack_pinion: the motor shaft (J_m) and the cart are both
  * inertias, which take a force/torque and return a velocity, so a rigid pulley between them has
- * the incompatible causality the book points out (L10217); the equations are added instead
+ * the incompatible causality the book points out; the equations are added instead
  * (m = m_v + J_m/r^2, (7.160)), and the back-EMF/torque coupling then lives in the rig.
  *
  * Cart with N pendula (0 = upright, n2 points down): with Mt = m_v + J_m/r^2 + sum m_k,

@@ -1,4 +1,4 @@
-/* two_link.c - seed §7.9.7, §7.10, §8.2.10 (catalogue §3.7-§3.9): planar two-link manipulator,
+/* two_link.c - the book's §7.9.7, §7.10, §8.2.10: planar two-link manipulator,
  * closed form and recursive Newton-Euler. */
 #include "rigs/two_link.h"
 

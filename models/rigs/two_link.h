@@ -1,9 +1,9 @@
 /* two_link.h - planar two-link manipulator (revolute joints, joint torques), in two forms.
  *
- * Seed §7.9.7 (Kane, (7.325)-(7.326)), §8.2.10 (Lagrange, (8.75)-(8.88), erratum of (8.84) applied),
+ * Book §7.9.7 (Kane, (7.325)-(7.326)), §8.2.10 (Lagrange, (8.75)-(8.88), erratum of (8.84) applied),
  * §8.2.8 (passivity (8.67)), §7.10 (recursive Newton-Euler (7.395)-(7.402) and Walker-Orin forward
- * dynamics (7.409)-(7.411), inward loop k = n..1 per the catalogue's erratum); catalogue
- * models-ch6-13.md §3.7-§3.9. q_1 is link 1's angle from the horizontal x_0 axis, q_2 the relative
+ * dynamics (7.409)-(7.411), inward loop k = n..1 per the erratum).
+ * q_1 is link 1's angle from the horizontal x_0 axis, q_2 the relative
  * angle of link 2; gravity is -g j_0 (the arm hangs down at q = (-pi/2, 0)); g = 0 is the
  * horizontal plane of (7.325)-(7.326). Joint viscous friction b_1, b_2 is added (not in the book;
  * b = 0 is the book's model):

@@ -1,10 +1,10 @@
 /* encoder.h - incremental (quadrature) shaft encoder: counter register, quantised angle and
  * M-method speed estimate.
  *
- * Not a model of the seed: a sensor of the motor test bench that reads the shaft angle of the
- * catalogue's motor and mechanics models (E1, E5, E7), held in turns and wrapped to
- * [-0.5, 0.5) (catalogue §0.2 item 7; models/model_util.h hk_wrap_turns). The book's only
- * remark on sensors is that quantisation limits a loop gain (seed line 14043, §12).
+ * Not a model of the book: a sensor of the motor test bench that reads the shaft angle of the
+ * motor and mechanics models (rigid_shaft, dc_motor, two_mass), held in turns and wrapped to
+ * [-0.5, 0.5) (models/model_util.h hk_wrap_turns). The book's only
+ * remark on sensors is that quantisation limits a loop gain (§12).
  *
  * Counting. A quadrature encoder with L lines gives CPR = 4L edges per revolution at the angles
  * k/CPR turns (the zero of the count is the shaft zero: the model is homed). The count is
@@ -42,7 +42,7 @@
  * fast shaft that skips the one-count-wide cell between two samples still gives one pulse per
  * revolution. No output feeds
  * through: all are functions of d[], decided once per step in update and frozen across the
- * integrator's stages (catalogue §0.2 item 3). Until the first update (the first step) the
+ * integrator's stages. Until the first update (the first step) the
  * encoder reads count 0; the first update takes the absolute angle (homed encoder), with no
  * speed contribution. When theta comes from a model output, update sees the angle at the end
  * of the step; from an external input, the value held over the step.

@@ -1,9 +1,9 @@
 /* noise.h - additive measurement noise from a seeded integer generator: y_m = y + sigma n.
  *
- * Not a model of the seed: a sensor of the motor test bench (a current, speed, voltage or
- * torque reading of the catalogue's E5/E7 models with its noise), so that a controller under
+ * Not a model of the book: a sensor of the motor test bench (a current, speed, voltage or
+ * torque reading of the dc_motor and two_mass models with its noise), so that a controller under
  * test sees repeatable, realistic measurements. The book only notes that noise limits the
- * gain of a loop (seed line 14043).
+ * gain of a loop (the book's §12).
  *
  * Generator. PCG32 "oneseq RXS-M-XS 32/32" (M. O'Neill, pcg-random.org): the 32-bit LCG
  *   s <- 747796405 s + 2891336453  (mod 2^32), full period 2^32 for every seed,
@@ -23,7 +23,7 @@
  *
  * Timing. The sample is drawn in update once every `hold` steps (1: a new sample each step,
  * white noise of bandwidth 1/(2h); hold = k: a zero-order-held sequence, bandwidth about
- * 1/(2 k h)), and is frozen across the integrator's stages (catalogue §0.2 item 3). start()
+ * 1/(2 k h)), and is frozen across the integrator's stages. start()
  * seeds and draws the first sample, so the output at t0 is already noisy and hk_sys_reset
  * repeats the sequence. A parameter change keeps the generator's state (a new seed takes
  * effect at the next reset of a new system).

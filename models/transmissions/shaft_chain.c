@@ -1,4 +1,4 @@
-/* shaft_chain.c - seed §3.5.6 (E8). */
+/* shaft_chain.c - the book's §3.5.6. */
 #include "transmissions/shaft_chain.h"
 
 #include <string.h>

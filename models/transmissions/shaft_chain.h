@@ -1,15 +1,15 @@
 /* shaft_chain.h - motor inertia followed by a chain of N elastically coupled inertias: a motor
  * with several resonances in its load.
  *
- * Seed §3.5.6 (catalogue E8), eqs (3.98)-(3.106); (1.121)-(1.128). Element i = 1..N is the
+ * Book §3.5.6, eqs (3.98)-(3.106); (1.121)-(1.128). Element i = 1..N is the
  * two-port (3.102)-(3.104): an elastic coupling K_i, D_i from body i-1 to body i, and the
  * inertia J_i; body 0 is the motor (J_0 = J_m):
  *   T_i = K_i (theta_{i-1} - theta_i) + D_i (w_{i-1} - w_i)      (3.104), i = 1..N
  *   J_0 dw_0/dt = T_m - T_1,   J_i dw_i/dt = T_i - T_{i+1},   T_{N+1} = T_e
  *   d/dt (theta_{i-1} - theta_i) = w_{i-1} - w_i                  (3.103)
- * Sign convention (catalogue E8 note): T_up = K (theta_up - theta_down) + D (w_up - w_down),
+ * Sign convention: T_up = K (theta_up - theta_down) + D (w_up - w_down),
  * the torque of a coupling on its downstream body (and the reaction on its upstream body), and
- * the deflection dth_i = theta_{i-1} - theta_i. The two-mass model (E7, two_mass.h) keeps the
+ * the deflection dth_i = theta_{i-1} - theta_i. The two-mass model (two_mass.h) keeps the
  * book's theta_e = theta_L - theta_m = -dth_1 of (3.73); its T_s is this T_1.
  * N = HK_SHAFT_CHAIN_N inertias after the motor, fixed at compile time (default 3, 1..7);
  * every loop runs N times. Layout, element by element:

@@ -1,4 +1,4 @@
-/* trans_util.h - helpers the mechanical and transmission models share (catalogue §1-2).
+/* trans_util.h - helpers the mechanical and transmission models share.
  *
  * - hk_scoef: a multiplicative coefficient that keeps its significant bits in every build. A
  *   small coefficient such as a reduction ratio n = 0.01, 1/(2 pi) or a damping D = 0.01 held

@@ -1,4 +1,4 @@
-/* two_mass.c - seed §3.5.1-3.5.5 (E7). */
+/* two_mass.c - the book's §3.5.1-3.5.5. */
 #include "transmissions/two_mass.h"
 
 #include "model_util.h"

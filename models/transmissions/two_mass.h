@@ -1,12 +1,12 @@
 /* two_mass.h - motor inertia driving a load inertia through an elastic transmission.
  *
- * Seed §3.5.1-3.5.5 (catalogue E7), eqs (3.70)-(3.73), energy (3.93)-(3.94); (1.118)-(1.120):
+ * Book §3.5.1-3.5.5, eqs (3.70)-(3.73), energy (3.93)-(3.94); (1.118)-(1.120):
  *   J_m dw_m/dt = T_m - T_s,   J_L dw_L/dt = T_s - T_e,   dtheta_e/dt = w_L - w_m,
  *   T_s = -K theta_e - D dtheta_e/dt = K (theta_m - theta_L) + D (w_m - w_L)   (3.72)
  * with theta_e = theta_L - theta_m the book's deflection (3.73), integrated as a state of its
- * own (catalogue §0.2 item 7: never the difference of two growing angles). T_s is the torque
+ * own (never the difference of two growing angles). T_s is the torque
  * of the transmission on the load (and its reaction on the motor): the book's T_L, and the
- * "T_up" of the chain convention (catalogue E8 sign note, transmissions/shaft_chain.h).
+ * "T_up" of the chain convention (transmissions/shaft_chain.h).
  * T_e is an external load torque (the book sets it to zero; with it V' gains -T_e w_L).
  * States (SI value = per-unit x base):
  *   w_m, w_L  [rad/s], base 1, range +-1e4;
@@ -39,7 +39,7 @@ typedef struct hk_two_mass {
   double jm, jl, k_si; /* SI, for the energy and the state base */
 } hk_two_mass;
 
-/* The variables, once (hk_model.h). Nominal parameters: Figure 3.11 (line 3700). */
+/* The variables, once (hk_model.h). Nominal parameters: Figure 3.11. */
 #define HK_TWO_MASS_X(X)                                              \
   X(w_m, "rad/s", -1e4, 1e4, 0, 1, HK_X_VEL)                          \
   X(w_L, "rad/s", -1e4, 1e4, 0, 1, HK_X_VEL)                          \

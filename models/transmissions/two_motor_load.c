@@ -1,4 +1,4 @@
-/* two_motor_load.c - seed §3.5.7-3.5.8 (E9). */
+/* two_motor_load.c - the book's §3.5.7-3.5.8. */
 #include "transmissions/two_motor_load.h"
 
 #include "model_util.h"

@@ -1,13 +1,13 @@
 /* two_motor_load.h - two motors driving one load inertia through two elastic gears.
  *
- * Seed §3.5.7-3.5.8 (catalogue E9), eqs (3.107)-(3.112), Example 45 (3.113)-(3.115):
+ * Book §3.5.7-3.5.8, eqs (3.107)-(3.112), Example 45 (3.113)-(3.115):
  *   J_1 dw_1/dt = T_m1 - T_g1,  J_2 dw_2/dt = T_m2 - T_g2                (3.107), (3.108)
  *   J_L dw_L/dt = (T_g1 + T_g2)/n - T_e                                   (3.109)
- *   phi_i = theta_i - theta_L/n (gear deflection referred to the motor side, line 3792),
+ *   phi_i = theta_i - theta_L/n (gear deflection referred to the motor side),
  *   dphi_i/dt = w_i - w_L/n,  T_g_i = K_i phi_i + D_i dphi_i/dt           (3.110)
  * (rigid limit theta_L = n theta_i, the gear convention (3.5): n < 1 reduces). T_g_i is the
  * torque of gear i on motor i (the "T_up" of the chain convention, shaft_chain.h); the load
- * receives T_g_i/n from each. Deflections are integrated states (catalogue §0.2 item 7).
+ * receives T_g_i/n from each. Deflections are integrated states.
  * States (SI value = per-unit x base):
  *   w_1, w_2, w_L [rad/s], base 1, range +-1e4;
  *   phi_1, phi_2 [rad], base 1/K_i (per-unit state = the gear's spring torque K_i phi_i in

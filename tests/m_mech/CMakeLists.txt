@@ -4,7 +4,7 @@ add_library(mech_common STATIC mech_common.c)
 target_link_libraries(mech_common PUBLIC hk_testutil hk_models hk_kernel hk_options)
 target_include_directories(mech_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMOCKA_INCLUDE_DIRS})
 
-foreach(t rigid_shaft gear rack_pinion two_mass shaft_chain two_motor_load)
+foreach(t rigid_shaft gear rack_pinion two_mass shaft_chain two_motor_load speed_load)
   hk_add_test(mech_${t} SOURCES test_mech_${t}.c BUILDS double float fixed LIBS mech_common)
 endforeach()
 
