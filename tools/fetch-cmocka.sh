@@ -40,7 +40,6 @@ if ! apt-get "${HK_APT_OPTS[@]}" update >"$state/update.log" 2>&1 || hk_apt_fetc
 fi
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-[ "$(id -u)" -eq 0 ] && chown _apt "$tmp" 2>/dev/null || true
 if ! (cd "$tmp" && { apt-get "${HK_APT_OPTS[@]}" source --download-only cmocka=1.1.5-2.1 >"$tmp/log" 2>&1 ||
   apt-get "${HK_APT_OPTS[@]}" source --download-only cmocka=1.1.5-2 >>"$tmp/log" 2>&1; }); then
   grep -E '^(E|W|Err):' "$tmp/log" | head -n 8 >&2

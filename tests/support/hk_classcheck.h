@@ -19,7 +19,7 @@
 /** A class at an operating point: its instance (initialised), states, discrete states, inputs. */
 typedef struct hk_cc_point {
   const hk_model_class *cls;
-  void *inst;
+  const void *inst;
   hk_real x[HK_MODEL_MAX_STATES];
   int32_t d[HK_MODEL_MAX_STATES];
   hk_real u[HK_MODEL_MAX_INPUTS];

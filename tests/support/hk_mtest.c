@@ -1,6 +1,8 @@
 /* hk_mtest.c - the model test harness (see hk_mtest.h). */
 #include "hk_mtest.h"
 
+#include "hk_classcheck.h"
+
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -193,41 +195,14 @@ void hk_mt_check_params(const hk_model_class *cls) {
 
 void hk_mt_check_partials(const hk_model_class *cls, const void *inst, const hk_real *x, const int32_t *d,
                           const hk_real *u, double tol) {
-#if HK_SCALAR == HK_SCALAR_DOUBLE
-  enum { NX = HK_MODEL_MAX_STATES, NU = HK_MODEL_MAX_INPUTS, NY = HK_MODEL_MAX_OUTPUTS };
-  static double fx[NX * NX], fu[NX * NU], yx[NY * NX], yu[NY * NU];
-  static double xp[NX], up[NU], a[NX > NY ? NX : NY], b[NX > NY ? NX : NY];
-  int nx = cls->nx, nu = cls->nu, ny = cls->ny;
+  /* the registry's check (hk_classcheck.h), asserting here */
+  hk_cc_point pt;
+  hk_msg m = {{0}};
   if (!cls->partials) fail_msg("%s: no analytic partials", cls->name);
-  cls->partials(inst, x, d, u, fx, fu, yx, yu);
-  for (int pass = 0; pass < 2; pass++) {
-    int nv = pass ? nu : nx;
-    for (int j = 0; j < nv; j++) {
-      memcpy(xp, x, sizeof(double) * (size_t)nx);
-      memcpy(up, u, sizeof(double) * (size_t)nu);
-      double *v = pass ? &up[j] : &xp[j];
-      double v0 = *v, e = 1e-6 * fmax(1.0, fabs(v0));
-      for (int fy = 0; fy < 2; fy++) {
-        int nf = fy ? ny : nx;
-        if (nf == 0 || (!fy && nx == 0)) continue;
-        *v = v0 + e;
-        if (fy) cls->outputs(inst, xp, d, up, a);
-        else cls->derivs(inst, xp, d, up, a);
-        *v = v0 - e;
-        if (fy) cls->outputs(inst, xp, d, up, b);
-        else cls->derivs(inst, xp, d, up, b);
-        *v = v0;
-        const double *an = fy ? (pass ? yu : yx) : (pass ? fu : fx);
-        for (int r = 0; r < nf; r++) {
-          double num = (a[r] - b[r]) / (2 * e), ana = an[r * nv + j];
-          if (!(fabs(num - ana) <= tol * fmax(1.0, fabs(num))))
-            fail_msg("%s: d%s%d/d%s%d analytic %.10g vs numeric %.10g", cls->name, fy ? "y" : "f", r,
-                     pass ? "u" : "x", j, ana, num);
-        }
-      }
-    }
-  }
-#else
-  (void)cls, (void)inst, (void)x, (void)d, (void)u, (void)tol;
-#endif
+  memset(&pt, 0, sizeof pt);
+  pt.cls = cls, pt.inst = inst;
+  if (cls->nx) memcpy(pt.x, x, sizeof(hk_real) * cls->nx);
+  if (cls->nd && d) memcpy(pt.d, d, sizeof(int32_t) * cls->nd); /* NULL: the discrete states at 0 */
+  if (cls->nu) memcpy(pt.u, u, sizeof(hk_real) * cls->nu);
+  if (hk_cc_partials(&pt, tol, &m)) fail_msg("%s", m.text);
 }
